@@ -1,0 +1,286 @@
+//! Byte-level tokenizer shared by the `.ppf` and `.ppe` readers.
+//!
+//! Tokens are runs of non-white-space bytes; `#` at the start of a token begins a comment that
+//! runs to the end of the line. Token boundaries are ASCII bytes, so every token is a `&str`
+//! slice of the source. Line and column are computed only when a diagnostic needs them.
+
+use crate::error::{Location, ParseError, ParseErrorKind};
+
+pub(crate) struct Lexer<'a> {
+    pub src: &'a str,
+    bytes: &'a [u8],
+    pub pos: usize,
+}
+
+#[inline]
+fn is_space(b: u8) -> bool {
+    matches!(b, b' ' | b'\t' | b'\n' | b'\r' | 0x0b | 0x0c)
+}
+
+/// A token and its byte offset.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Token<'a> {
+    pub text: &'a str,
+    pub offset: usize,
+}
+
+impl<'a> Lexer<'a> {
+    pub fn new(src: &'a str) -> Self {
+        Lexer {
+            src,
+            bytes: src.as_bytes(),
+            pos: 0,
+        }
+    }
+
+    /// Skips white space and comments; returns whether a newline was crossed.
+    #[inline]
+    pub fn skip_space(&mut self) -> bool {
+        let mut newline = false;
+        while let Some(&b) = self.bytes.get(self.pos) {
+            if b == b'\n' {
+                newline = true;
+                self.pos += 1;
+            } else if is_space(b) {
+                self.pos += 1;
+            } else if b == b'#' {
+                while let Some(&c) = self.bytes.get(self.pos) {
+                    if c == b'\n' {
+                        break;
+                    }
+                    self.pos += 1;
+                }
+            } else {
+                break;
+            }
+        }
+        newline
+    }
+
+    /// The next token without consuming it (white space is consumed).
+    #[inline]
+    pub fn peek(&mut self) -> Option<Token<'a>> {
+        self.skip_space();
+        let start = self.pos;
+        let mut end = start;
+        while end < self.bytes.len() && !is_space(self.bytes[end]) {
+            end += 1;
+        }
+        (end > start).then(|| Token {
+            text: &self.src[start..end],
+            offset: start,
+        })
+    }
+
+    /// Consumes and returns the next token.
+    #[inline]
+    pub fn next(&mut self) -> Option<Token<'a>> {
+        let t = self.peek()?;
+        self.pos = t.offset + t.text.len();
+        Some(t)
+    }
+
+    /// Whether a newline (or end of input) comes before the next token. Consumes white space on
+    /// the current line only.
+    pub fn at_line_end(&mut self) -> bool {
+        while let Some(&b) = self.bytes.get(self.pos) {
+            if b == b'\n' {
+                return true;
+            }
+            if b == b'#' {
+                return true;
+            }
+            if !is_space(b) {
+                return false;
+            }
+            self.pos += 1;
+        }
+        true
+    }
+
+    /// Reads a double-quoted string with `\\`, `\"` and `\xHH` escapes, starting at the
+    /// current position (after white space).
+    pub fn string(&mut self, what: &str) -> Result<(String, usize), Box<ParseError>> {
+        self.skip_space();
+        let start = self.pos;
+        if self.bytes.get(start) != Some(&b'"') {
+            let found = self.describe_next();
+            return Err(self.error_at(
+                start,
+                1,
+                ParseErrorKind::Expected {
+                    expected: format!("{what} (a \"quoted string\")"),
+                    found,
+                },
+            ));
+        }
+        let mut out = String::new();
+        let mut i = start + 1;
+        loop {
+            let Some(&b) = self.bytes.get(i) else {
+                return Err(self.error_at(
+                    start,
+                    1,
+                    ParseErrorKind::BadString("missing closing '\"'".into()),
+                ));
+            };
+            match b {
+                b'"' => {
+                    self.pos = i + 1;
+                    return Ok((out, start));
+                }
+                b'\n' => {
+                    return Err(self.error_at(
+                        start,
+                        i - start,
+                        ParseErrorKind::BadString("missing closing '\"' on this line".into()),
+                    ))
+                }
+                b'\\' => {
+                    let esc = self.bytes.get(i + 1).copied();
+                    match esc {
+                        Some(b'\\') => {
+                            out.push('\\');
+                            i += 2;
+                        }
+                        Some(b'"') => {
+                            out.push('"');
+                            i += 2;
+                        }
+                        Some(b'x') => {
+                            let hex = self.src.get(i + 2..i + 4).unwrap_or("");
+                            match u8::from_str_radix(hex, 16) {
+                                Ok(v) if v < 0x80 && hex.len() == 2 => {
+                                    out.push(v as char);
+                                    i += 4;
+                                }
+                                _ => {
+                                    return Err(self.error_at(
+                                        i,
+                                        2,
+                                        ParseErrorKind::BadString(
+                                            "'\\x' must be followed by two hex digits below 80"
+                                                .into(),
+                                        ),
+                                    ))
+                                }
+                            }
+                        }
+                        _ => {
+                            return Err(self.error_at(
+                                i,
+                                2,
+                                ParseErrorKind::BadString(
+                                    "unknown escape: use \\\\, \\\" or \\xHH".into(),
+                                ),
+                            ))
+                        }
+                    }
+                }
+                _ => {
+                    // Copy one UTF-8 character.
+                    let ch_len = self.src[i..].chars().next().map_or(1, char::len_utf8);
+                    out.push_str(&self.src[i..i + ch_len]);
+                    i += ch_len;
+                }
+            }
+        }
+    }
+
+    /// Describes the next token for an error message: `'tok'` or `end of file`.
+    pub fn describe_next(&mut self) -> String {
+        let save = self.pos;
+        let d = match self.peek() {
+            Some(t) => describe(t.text),
+            None => "end of file".to_string(),
+        };
+        self.pos = save;
+        d
+    }
+
+    pub fn error_at(&self, offset: usize, len: usize, kind: ParseErrorKind) -> Box<ParseError> {
+        Box::new(ParseError {
+            file: None,
+            location: Location::of_offset(self.src, offset),
+            len: len.max(1),
+            kind,
+        })
+    }
+}
+
+/// Quotes a token for a message, shortening long ones.
+pub(crate) fn describe(text: &str) -> String {
+    let mut chars = text.chars();
+    let short: String = chars.by_ref().take(24).collect();
+    if chars.next().is_some() {
+        format!("'{short}...'")
+    } else {
+        format!("'{short}'")
+    }
+}
+
+/// Parses a C-`%lf`-style real, rejecting NaN, infinities and hex floats.
+#[inline]
+pub(crate) fn parse_real(text: &str) -> Result<f64, ParseErrorKind> {
+    let b = text.as_bytes();
+    let first = b.first().copied().unwrap_or(b' ');
+    // Rust's parser also takes "inf"/"nan"/"infinity"; C does too, we do not.
+    if !(first.is_ascii_digit() || matches!(first, b'-' | b'+' | b'.')) {
+        return Err(
+            if text
+                .to_ascii_lowercase()
+                .trim_start_matches(['+', '-'])
+                .starts_with(['i', 'n'])
+            {
+                ParseErrorKind::NonFinite(text.to_string())
+            } else {
+                ParseErrorKind::Expected {
+                    expected: "a number".into(),
+                    found: describe(text),
+                }
+            },
+        );
+    }
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() => Ok(v),
+        Ok(_) => Err(ParseErrorKind::NonFinite(text.to_string())),
+        Err(_) => {
+            let lower = text.to_ascii_lowercase();
+            let t = lower.trim_start_matches(['+', '-']);
+            if t.starts_with("inf") || t.starts_with("nan") {
+                Err(ParseErrorKind::NonFinite(text.to_string()))
+            } else {
+                Err(ParseErrorKind::Expected {
+                    expected: "a number".into(),
+                    found: describe(text),
+                })
+            }
+        }
+    }
+}
+
+/// Parses a non-negative C-`%d`-style count.
+#[inline]
+pub(crate) fn parse_count(text: &str) -> Option<Result<u32, ParseErrorKind>> {
+    let t = text.strip_prefix('+').unwrap_or(text);
+    if t.is_empty() {
+        return None;
+    }
+    if let Some(rest) = t.strip_prefix('-') {
+        if !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()) {
+            return Some(Err(ParseErrorKind::BadCount(format!(
+                "'{text}' (counts cannot be negative)"
+            ))));
+        }
+        return None;
+    }
+    if !t.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    match t.parse::<u64>() {
+        Ok(v) if v <= i32::MAX as u64 => Some(Ok(v as u32)),
+        _ => Some(Err(ParseErrorKind::BadCount(format!(
+            "'{text}' (larger than the largest count the original accepts, 2147483647)"
+        )))),
+    }
+}

@@ -1,0 +1,70 @@
+//! Every legacy font and encoding shipped with RTrace 8.4.2 parses and round-trips exactly.
+//! Skips (visibly) when `../shared/rtrace` is absent.
+
+use std::path::PathBuf;
+
+use prismtext_ppf::{parse_ppe, parse_ppf, write_ppe, write_ppf};
+
+fn legacy_dir() -> Option<PathBuf> {
+    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/rtrace/fonts");
+    if dir.is_dir() {
+        Some(dir)
+    } else {
+        eprintln!(
+            "SKIPPED: {} not found (no ../shared beside the project)",
+            dir.display()
+        );
+        None
+    }
+}
+
+fn files(ext: &str) -> Vec<PathBuf> {
+    let Some(dir) = legacy_dir() else {
+        return Vec::new();
+    };
+    let mut v: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == ext))
+        .collect();
+    v.sort();
+    v
+}
+
+#[test]
+fn all_legacy_fonts_parse_and_round_trip() {
+    let fonts = files("ppf");
+    if legacy_dir().is_none() {
+        return;
+    }
+    assert_eq!(fonts.len(), 13, "the 13 legacy fonts");
+    for path in fonts {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let font = parse_ppf(&text).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        assert!(
+            font.glyphs.len() > 90,
+            "{}: {} glyphs",
+            path.display(),
+            font.glyphs.len()
+        );
+        let again = parse_ppf(&write_ppf(&font).unwrap()).unwrap();
+        assert_eq!(font, again, "{}", path.display());
+    }
+}
+
+#[test]
+fn legacy_encodings_parse_and_round_trip() {
+    let encs = files("ppe");
+    if legacy_dir().is_none() {
+        return;
+    }
+    assert_eq!(encs.len(), 2);
+    for path in encs {
+        let text = std::fs::read_to_string(&path).unwrap();
+        let enc = parse_ppe(&text).unwrap();
+        assert_eq!(enc.entries.len(), 94, "{}: codes 33..=126", path.display());
+        assert_eq!(enc.entries[0].code, 33);
+        assert_eq!(enc.name_for(64), Some("at"));
+        assert_eq!(parse_ppe(&write_ppe(&enc).unwrap()).unwrap(), enc);
+    }
+}
