@@ -1,0 +1,10 @@
+//! One module per subcommand: each has `Args` (clap) and `run(&Args) -> anyhow::Result<ExitCode>`.
+//! Exit codes: 0 success, 1 the input has errors (check), 2 usage or I/O errors.
+
+pub mod check;
+pub mod convert;
+pub mod encoding;
+pub mod info;
+pub mod render;
+pub mod sheet;
+pub mod text;
