@@ -3,7 +3,29 @@
 //! This binary only parses arguments and calls the libraries; each subcommand lives in its own
 //! file under `commands/`.
 
+/// `println!` that ends the process quietly when stdout is a closed pipe (`prismtext info | head`)
+/// instead of panicking.
+macro_rules! outln {
+    ($($arg:tt)*) => {
+        $crate::write_stdout_line(format_args!($($arg)*))
+    };
+}
+
 mod commands;
+mod report;
+
+/// Writes one line to stdout; exits with success when the reader has gone away.
+fn write_stdout_line(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_fmt(args).and_then(|()| out.write_all(b"\n")) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(0);
+        }
+        eprintln!("error: cannot write to stdout: {e}");
+        std::process::exit(2);
+    }
+}
 
 use std::process::ExitCode;
 

@@ -71,6 +71,25 @@ pub enum ParseErrorKind {
     BadString(String),
     /// An extension keyword appeared twice where only one is allowed.
     Duplicate(String),
+    /// The records do not match a declared count (too few or too many).
+    CountMismatch(String),
+}
+
+impl ParseErrorKind {
+    /// Stable diagnostic code, e.g. `E0001`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            ParseErrorKind::Expected { .. } => "E0001",
+            ParseErrorKind::Truncated { .. } => "E0002",
+            ParseErrorKind::CountMismatch(_) => "E0003",
+            ParseErrorKind::UnknownRecord(_) => "E0004",
+            ParseErrorKind::NonFinite(_) => "E0005",
+            ParseErrorKind::EmptyName => "E0006",
+            ParseErrorKind::BadCount(_) => "E0007",
+            ParseErrorKind::BadString(_) => "E0008",
+            ParseErrorKind::Duplicate(_) => "E0009",
+        }
+    }
 }
 
 impl fmt::Display for ParseErrorKind {
@@ -93,6 +112,7 @@ impl fmt::Display for ParseErrorKind {
             }
             ParseErrorKind::BadString(m) => write!(f, "bad string: {m}"),
             ParseErrorKind::Duplicate(k) => write!(f, "'{k}' given twice"),
+            ParseErrorKind::CountMismatch(m) => write!(f, "{m}"),
         }
     }
 }
@@ -164,4 +184,54 @@ pub enum Error {
         /// Right glyph name.
         right: String,
     },
+}
+
+/// Line starts of a text, for turning many byte offsets into line and column quickly.
+#[derive(Clone, Debug)]
+pub struct LineIndex {
+    starts: Vec<usize>,
+}
+
+impl LineIndex {
+    /// Indexes `src`.
+    pub fn new(src: &str) -> Self {
+        let mut starts = vec![0];
+        starts.extend(
+            src.bytes()
+                .enumerate()
+                .filter(|(_, b)| *b == b'\n')
+                .map(|(i, _)| i + 1),
+        );
+        LineIndex { starts }
+    }
+
+    /// Location of a byte offset (clamped to the text).
+    pub fn location(&self, src: &str, offset: usize) -> Location {
+        let offset = offset.min(src.len());
+        let line = self.starts.partition_point(|&s| s <= offset) - 1;
+        let start = self.starts[line];
+        let column = String::from_utf8_lossy(&src.as_bytes()[start..offset])
+            .chars()
+            .count()
+            + 1;
+        Location {
+            line: line as u32 + 1,
+            column: column as u32,
+            offset,
+        }
+    }
+
+    /// Byte range of the (1-based) line, without its line break.
+    pub fn line_range(&self, src: &str, line: u32) -> std::ops::Range<usize> {
+        let i = (line.max(1) - 1) as usize;
+        let start = self.starts.get(i).copied().unwrap_or(src.len());
+        let mut end = self
+            .starts
+            .get(i + 1)
+            .map_or(src.len(), |&e| e.saturating_sub(1));
+        if end > start && src.as_bytes().get(end - 1) == Some(&b'\r') {
+            end -= 1;
+        }
+        start..end.max(start)
+    }
 }

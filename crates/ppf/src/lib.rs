@@ -69,7 +69,7 @@ pub mod write;
 
 use std::path::Path;
 
-pub use error::{Error, Location, ParseError, ParseErrorKind};
+pub use error::{Error, LineIndex, Location, ParseError, ParseErrorKind};
 pub use model::{
     Contour, Element, Encoding, EncodingEntry, FillRule, Font, FontInfo, Glyph, KernPair, Segment,
 };

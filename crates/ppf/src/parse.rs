@@ -159,7 +159,8 @@ impl<'a, S: Spans> FontReader<'a, S> {
         let save = self.lx.pos;
         let (offset, len, found) = match self.lx.peek() {
             Some(t) => (t.offset, t.text.len(), describe(t.text)),
-            None => (self.lx.src.len(), 1, "end of file".to_string()),
+            // Point just after the last token, not at an empty last line.
+            None => (self.lx.src.trim_end().len(), 1, "end of file".to_string()),
         };
         self.lx.pos = save;
         let expected = expected.into();
@@ -309,11 +310,16 @@ impl<'a, S: Spans> FontReader<'a, S> {
                         }
                     }
                     other if other.starts_with('/') || parse_count(other).is_some() => {
-                        return Err(self.expected(format!(
-                            "record {} of contour {} of glyph '{name}' ('l' or 'c'): the contour declares {n_elems} elements but has {ei}",
-                            ei + 1,
-                            ci + 1
-                        )));
+                        return Err(self.lx.error_at(
+                            rt.offset,
+                            rt.text.len(),
+                            ParseErrorKind::CountMismatch(format!(
+                                "contour {} of glyph '{name}' declares {n_elems} elements but has only {ei}: expected record {} ('l' or 'c'), found {}",
+                                ci + 1,
+                                ei + 1,
+                                describe(other)
+                            )),
+                        ));
                     }
                     other => {
                         return Err(self.lx.error_at(
@@ -416,12 +422,17 @@ impl<'a, S: Spans> FontReader<'a, S> {
                     }
                 }
                 "l" | "c" => {
-                    return Err(self.expected(format!(
-                        "'/' and the next glyph name: glyph '{}' already has all the records its counts declare ({} contours, {} elements); is a count too small?",
-                        glyph.name,
-                        glyph.contours.len(),
-                        glyph.element_count()
-                    )))
+                    let last = glyph.contours.last().map_or(0, |c| c.elements.len());
+                    return Err(self.lx.error_at(
+                        t.offset,
+                        t.text.len(),
+                        ParseErrorKind::CountMismatch(format!(
+                            "glyph '{}' declares {} contours and its last contour {last} elements, but more records follow: expected '/' and the next glyph name, found '{}'",
+                            glyph.name,
+                            glyph.contours.len(),
+                            t.text
+                        )),
+                    ));
                 }
                 _ => {
                     return Err(self.expected(format!(

@@ -1,1 +1,0 @@
-//! Validation (to be written).
