@@ -9,8 +9,11 @@
 //! The accepted dialect, and where it is more lenient than the original, is described in the
 //! crate's README.
 
+mod cursor;
 pub mod error;
+mod files;
 pub mod model;
+mod parse;
 
 pub use error::Error;
 pub use model::*;
@@ -21,20 +24,13 @@ use std::path::{Path, PathBuf};
 /// directory); `None` reports positions as `<input>` and looks data files up in the working
 /// directory only.
 pub fn parse_scene(text: &str, path: Option<&Path>) -> Result<(Scene, Vec<Warning>), Error> {
-    let _ = (text, path);
-    Err(Error::Syntax {
-        location: Location {
-            file: Path::new("<input>").into(),
-            line: 1,
-            column: 1,
-        },
-        message: "the SFF parser is not written yet".into(),
-    })
+    parse::parse(text, path)
 }
 
-/// Reads and parses a scene file (UTF-8; invalid UTF-8 is an error naming the line).
+/// Reads and parses a scene file. A file that is not valid UTF-8 is read as Latin-1 (one byte,
+/// one character, as the original's byte codes mean), with a warning.
 pub fn read_scene(path: &Path) -> Result<(Scene, Vec<Warning>), Error> {
-    let text = std::fs::read_to_string(path).map_err(|source| Error::Io {
+    let (text, latin1) = files::read_text(path).map_err(|source| Error::Io {
         location: Location {
             file: path.into(),
             line: 0,
@@ -44,7 +40,21 @@ pub fn read_scene(path: &Path) -> Result<(Scene, Vec<Warning>), Error> {
         path: path.to_path_buf(),
         source,
     })?;
-    parse_scene(&text, Some(path))
+    let (scene, mut warnings) = parse_scene(&text, Some(path))?;
+    if latin1 {
+        warnings.insert(
+            0,
+            Warning {
+                location: Location {
+                    file: path.into(),
+                    line: 1,
+                    column: 1,
+                },
+                message: "this file is not UTF-8; it was read as Latin-1".into(),
+            },
+        );
+    }
+    Ok((scene, warnings))
 }
 
 /// Finds a file named in a scene: `name` itself if absolute, else `base_dir/name` if that
