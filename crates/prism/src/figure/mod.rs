@@ -1,0 +1,172 @@
+//! The prepared figure: a glyph outline made ready for fast ray queries, built once per glyph
+//! and shared by every instance through `Arc`.
+
+use kurbo::{CubicBez, ParamCurve, ParamCurveDeriv, Point, Rect, Vec2};
+use prismtext_ppf::{Element, FillRule, Glyph, Segment};
+
+use crate::Error;
+
+/// A glyph outline prepared for ray queries (em units, the glyph's own 2D frame).
+#[derive(Clone, Debug)]
+pub struct PreparedFigure {
+    fill: FillRule,
+    bounds: Rect,
+    /// The original elements resolved to segments, per contour (for normals and the reference).
+    segments: Vec<Vec<Segment>>,
+}
+
+impl PreparedFigure {
+    /// Prepares a glyph's contours under a fill rule. A glyph without contours gives an empty
+    /// figure (no surface at all).
+    pub fn new(glyph: &Glyph, fill: FillRule) -> Result<Self, Error> {
+        if glyph.contours.len() > u32::MAX as usize {
+            return Err(Error::FigureTooLarge { what: "contours" });
+        }
+        let mut segments = Vec::with_capacity(glyph.contours.len());
+        for (ci, contour) in glyph.contours.iter().enumerate() {
+            if contour.elements.len() > u32::MAX as usize {
+                return Err(Error::FigureTooLarge { what: "elements" });
+            }
+            for (ei, el) in contour.elements.iter().enumerate() {
+                let ok = match *el {
+                    Element::Line { start } => start.is_finite(),
+                    Element::Cubic { start, c1, c2 } => {
+                        start.is_finite() && c1.is_finite() && c2.is_finite()
+                    }
+                };
+                if !ok {
+                    return Err(Error::NonFiniteFigure {
+                        contour: ci as u32,
+                        element: ei as u32,
+                    });
+                }
+            }
+            if contour.elements.is_empty() {
+                segments.push(Vec::new());
+                continue;
+            }
+            segments.push(contour.segments().collect());
+        }
+        let bounds = glyph.bounding_box().unwrap_or(Rect::ZERO);
+        Ok(PreparedFigure {
+            fill,
+            bounds,
+            segments,
+        })
+    }
+
+    /// Exact bounding box of the outline (Bézier extrema included), em units; `Rect::ZERO` for an
+    /// empty figure.
+    pub fn bounds_2d(&self) -> Rect {
+        self.bounds
+    }
+
+    /// Whether the figure has no element at all (its prism has no surface).
+    pub fn is_empty(&self) -> bool {
+        self.segments.iter().all(Vec::is_empty)
+    }
+
+    /// The fill rule deciding inside from the winding number.
+    pub fn fill_rule(&self) -> FillRule {
+        self.fill
+    }
+
+    /// The original elements as explicit segments, per contour (index = contour, element).
+    pub fn segments(&self) -> &[Vec<Segment>] {
+        &self.segments
+    }
+
+    /// One element as an explicit segment.
+    pub fn segment(&self, contour: u32, element: u32) -> Option<Segment> {
+        self.segments
+            .get(contour as usize)?
+            .get(element as usize)
+            .copied()
+    }
+
+    /// Point-in-figure (em units) under the figure's fill rule.
+    pub fn contains_2d(&self, p: Point) -> bool {
+        crate::reference::contains_2d(self, p)
+    }
+
+    /// Heap and inline bytes used by this figure.
+    pub fn memory_bytes(&self) -> usize {
+        std::mem::size_of::<Self>()
+            + self.segments.capacity() * std::mem::size_of::<Vec<Segment>>()
+            + self
+                .segments
+                .iter()
+                .map(|s| s.capacity() * std::mem::size_of::<Segment>())
+                .sum::<usize>()
+    }
+
+    /// Exact `(min, max)` of `dir · p` over the outline (em units times |dir|); `(0, 0)` for an
+    /// empty figure. Used for tight world boxes of sheared and rotated instances.
+    pub fn extent_along(&self, dir: Vec2) -> (f64, f64) {
+        let mut lo = f64::INFINITY;
+        let mut hi = f64::NEG_INFINITY;
+        let mut add = |p: Point| {
+            let v = dir.dot(p.to_vec2());
+            lo = lo.min(v);
+            hi = hi.max(v);
+        };
+        for seg in self.segments.iter().flatten() {
+            match *seg {
+                Segment::Line(l) => {
+                    add(l.p0);
+                    add(l.p1);
+                }
+                Segment::Cubic(c) => {
+                    add(c.p0);
+                    add(c.p3);
+                    for s in critical_params(&c, dir) {
+                        add(c.eval(s));
+                    }
+                }
+            }
+        }
+        if lo > hi {
+            (0.0, 0.0)
+        } else {
+            (lo, hi)
+        }
+    }
+
+    /// Unit-free tangent of an element at a parameter (derivative, with fallbacks where it
+    /// vanishes at a degenerate control point).
+    pub fn tangent(&self, contour: u32, element: u32, param: f64) -> Vec2 {
+        match self.segment(contour, element) {
+            None => Vec2::ZERO,
+            Some(Segment::Line(l)) => l.p1 - l.p0,
+            Some(Segment::Cubic(c)) => {
+                let d = c.deriv().eval(param).to_vec2();
+                let scale = (c.p1 - c.p0)
+                    .hypot()
+                    .max((c.p2 - c.p1).hypot())
+                    .max((c.p3 - c.p2).hypot());
+                if d.hypot() > 1e-9 * scale {
+                    return d;
+                }
+                // A cusp or a control point on its end point: the tangent is along P''.
+                let dd = c.deriv().deriv().eval(param).to_vec2();
+                if dd.hypot() > 1e-9 * scale {
+                    // Direction of travel: P'(s) ≈ P''·(s − s0), so flip after the cusp at s=1.
+                    return if param > 0.5 { -dd } else { dd };
+                }
+                c.p3 - c.p0
+            }
+        }
+    }
+}
+
+/// Parameters in (0, 1) where `dir · c'(s) = 0`.
+fn critical_params(c: &CubicBez, dir: Vec2) -> impl Iterator<Item = f64> {
+    let q0 = dir.dot(c.p1 - c.p0);
+    let q1 = dir.dot(c.p2 - c.p1);
+    let q2 = dir.dot(c.p3 - c.p2);
+    // Bernstein quadratic q0 (1-s)² + 2 q1 s(1-s) + q2 s² in power basis.
+    let a = q0 - 2.0 * q1 + q2;
+    let b = 2.0 * (q1 - q0);
+    let (r, n) = crate::reference::solve_quadratic(a, b, q0);
+    r.into_iter().take(n).filter(|s| *s > 0.0 && *s < 1.0)
+}

@@ -1,0 +1,77 @@
+//! Hand-checkable cases: a box and a ring, whose crossings follow from elementary geometry.
+
+mod common;
+
+use common::*;
+use prismtext_ppf::FillRule;
+use prismtext_prism::{reference, DVec3, HitPart, Ray};
+
+#[test]
+fn head_on_ray_through_box() {
+    let inst = instance(
+        &square_glyph(),
+        FillRule::EvenOdd,
+        simple_placement(2.0, 3.0),
+    );
+    let ray = Ray::new(DVec3::new(1.0, 1.0, -1.0), DVec3::Z);
+    let mut hits = Vec::new();
+    inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut hits);
+    assert_eq!(hits.len(), 2);
+    assert_eq!(hits[0].part, HitPart::BaseCap);
+    assert!(hits[0].entering);
+    assert!((hits[0].t - 1.0).abs() < 1e-15);
+    assert_eq!(hits[1].part, HitPart::TopCap);
+    assert!(!hits[1].entering);
+    assert!((hits[1].t - 4.0).abs() < 1e-15);
+    assert_eq!(inst.normal(&ray, &hits[0]), DVec3::NEG_Z);
+    assert_eq!(inst.normal(&ray, &hits[1]), DVec3::Z);
+}
+
+#[test]
+fn side_ray_through_box_and_from_inside() {
+    let inst = instance(
+        &square_glyph(),
+        FillRule::EvenOdd,
+        simple_placement(2.0, 3.0),
+    );
+    let ray = Ray::new(DVec3::new(-1.0, 0.5, 1.5), DVec3::X);
+    let h = inst.intersect(&ray, 0.0, f64::INFINITY).expect("hit");
+    assert!((h.t - 1.0).abs() < 1e-15 && h.entering);
+    assert!(matches!(h.part, HitPart::Side { .. }));
+    let n = inst.normal(&ray, &h);
+    assert!((n - DVec3::NEG_X).length() < 1e-15);
+    // From inside: the first hit leaves.
+    let inside = Ray::new(DVec3::new(1.0, 0.5, 1.5), DVec3::X);
+    let h = inst.intersect(&inside, 0.0, f64::INFINITY).expect("hit");
+    assert!(!h.entering && (h.t - 1.0).abs() < 1e-15);
+    assert!(inst.contains(DVec3::new(1.0, 0.5, 1.5)));
+    assert!(!inst.contains(DVec3::new(1.0, 0.5, 3.5)));
+    let b = inst.bounds();
+    assert!(
+        (b.min - DVec3::ZERO).length() < 1e-12
+            && (b.max - DVec3::new(2.0, 2.0, 3.0)).length() < 1e-12
+    );
+}
+
+#[test]
+fn ring_even_odd_counter_is_empty() {
+    let inst = instance(&ring_glyph(), FillRule::EvenOdd, simple_placement(1.0, 1.0));
+    // Along x through the centre at mid depth: enters at 0, leaves at 0.25, enters 0.75, leaves 1.
+    let ray = Ray::new(DVec3::new(-1.0, 0.5, 0.5), DVec3::X);
+    let mut hits = Vec::new();
+    inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut hits);
+    let ts: Vec<f64> = hits.iter().map(|h| h.t).collect();
+    assert_eq!(hits.len(), 4, "{ts:?}");
+    for (h, (t, e)) in hits
+        .iter()
+        .zip([(1.0, true), (1.25, false), (1.75, true), (2.0, false)])
+    {
+        assert!((h.t - t).abs() < 1e-12, "{ts:?}");
+        assert_eq!(h.entering, e);
+    }
+    assert!(!reference::contains_2d(
+        inst.figure(),
+        kurbo::Point::new(0.5, 0.5)
+    ));
+    assert!(inst.figure().contains_2d(kurbo::Point::new(0.1, 0.5)));
+}
