@@ -176,6 +176,10 @@ pub enum Error {
         /// The value.
         value: f64,
     },
+    /// An encoding code that is neither a byte nor a Unicode scalar value (a surrogate or beyond
+    /// U+10FFFF).
+    #[error("code {0} cannot be written: codes are bytes or Unicode scalar values")]
+    InvalidCode(u32),
     /// A kerning pair whose left glyph is not in the font (kerning is stored with that glyph).
     #[error("kerning pair {left} {right}: the font has no glyph '{left}'")]
     KernWithoutGlyph {

@@ -72,6 +72,15 @@ impl<'a> Lexer<'a> {
         })
     }
 
+    /// Reads a simple decimal number directly at the next token, if it is one (fast path).
+    #[inline]
+    pub fn fast_number(&mut self) -> Option<f64> {
+        self.skip_space();
+        let (v, n) = fast_real_prefix(&self.bytes[self.pos..])?;
+        self.pos += n;
+        Some(v)
+    }
+
     /// Consumes and returns the next token.
     #[inline]
     pub fn next(&mut self) -> Option<Token<'a>> {
@@ -219,9 +228,121 @@ pub(crate) fn describe(text: &str) -> String {
     }
 }
 
+/// Exact powers of ten representable in f64.
+const POW10: [f64; 23] = [
+    1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12, 1e13, 1e14, 1e15, 1e16,
+    1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+];
+
+/// Clinger's fast path: a decimal with at most 15 significant digits... precisely, a mantissa
+/// below 2^53 and a power of ten up to 22 are both exact in f64, so one multiplication or
+/// division gives the correctly rounded result. `None` sends the caller to the full parser.
+#[inline]
+fn fast_real(b: &[u8]) -> Option<f64> {
+    match fast_real_prefix(b) {
+        Some((v, n)) if n == b.len() => Some(v),
+        _ => None,
+    }
+}
+
+/// Like [`fast_real`] on the longest prefix of `b` up to white space; returns the value and the
+/// bytes consumed. `None` when the token is not a simple decimal (the caller falls back).
+#[inline]
+pub(crate) fn fast_real_prefix(b: &[u8]) -> Option<(f64, usize)> {
+    let mut i = 0;
+    let neg = match b.first() {
+        Some(b'-') => {
+            i = 1;
+            true
+        }
+        Some(b'+') => {
+            i = 1;
+            false
+        }
+        _ => false,
+    };
+    let mut mant: u64 = 0;
+    let mut digits = 0u32;
+    let mut frac = 0i32;
+    let mut any = false;
+    while let Some(&c) = b.get(i) {
+        if c.is_ascii_digit() {
+            mant = mant.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
+            digits += u32::from(mant != 0);
+            any = true;
+            i += 1;
+        } else {
+            break;
+        }
+    }
+    if b.get(i) == Some(&b'.') {
+        i += 1;
+        while let Some(&c) = b.get(i) {
+            if c.is_ascii_digit() {
+                mant = mant.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
+                digits += u32::from(mant != 0);
+                frac += 1;
+                any = true;
+                i += 1;
+            } else {
+                break;
+            }
+        }
+    }
+    if !any || digits > 15 {
+        return None;
+    }
+    let mut exp10 = -frac;
+    if let Some(&(b'e' | b'E')) = b.get(i) {
+        i += 1;
+        let eneg = match b.get(i) {
+            Some(b'-') => {
+                i += 1;
+                true
+            }
+            Some(b'+') => {
+                i += 1;
+                false
+            }
+            _ => false,
+        };
+        let start = i;
+        let mut e: i32 = 0;
+        while let Some(&c) = b.get(i) {
+            if c.is_ascii_digit() && e < 10_000 {
+                e = e * 10 + i32::from(c - b'0');
+                i += 1;
+            } else {
+                break;
+            }
+        }
+        if i == start {
+            return None;
+        }
+        exp10 += if eneg { -e } else { e };
+    }
+    if i != b.len() && !is_space(b[i]) {
+        return None;
+    }
+    let m = mant as f64;
+    let v = if mant == 0 {
+        0.0
+    } else if (0..=22).contains(&exp10) {
+        m * POW10[exp10 as usize]
+    } else if (-22..0).contains(&exp10) {
+        m / POW10[(-exp10) as usize]
+    } else {
+        return None;
+    };
+    Some((if neg { -v } else { v }, i))
+}
+
 /// Parses a C-`%lf`-style real, rejecting NaN, infinities and hex floats.
 #[inline]
 pub(crate) fn parse_real(text: &str) -> Result<f64, ParseErrorKind> {
+    if let Some(v) = fast_real(text.as_bytes()) {
+        return Ok(v);
+    }
     let b = text.as_bytes();
     let first = b.first().copied().unwrap_or(b' ');
     // Rust's parser also takes "inf"/"nan"/"infinity"; C does too, we do not.
@@ -260,6 +381,40 @@ pub(crate) fn parse_real(text: &str) -> Result<f64, ParseErrorKind> {
 }
 
 /// Parses a non-negative C-`%d`-style count.
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fast_path_agrees_with_the_standard_parser() {
+        for s in [
+            "0",
+            "-0",
+            ".0791667",
+            "-0.0480942",
+            "9.740194e-005",
+            "1e22",
+            "123456789012345",
+            "1.5E+3",
+            "+.5",
+            "5.",
+            "0.1",
+            "0.3",
+            "-1e-22",
+            "4503599627370497",
+            "1e23",
+            "0e5",
+        ] {
+            let want: f64 = s.parse().unwrap();
+            let got = parse_real(s).unwrap();
+            assert_eq!(got.to_bits(), want.to_bits(), "{s}");
+        }
+        for s in ["", ".", "-", "e5", "1e", "1.2.3", "0x10", "1,5"] {
+            assert!(parse_real(s).is_err(), "{s}");
+        }
+    }
+}
+
 #[inline]
 pub(crate) fn parse_count(text: &str) -> Option<Result<u32, ParseErrorKind>> {
     let t = text.strip_prefix('+').unwrap_or(text);

@@ -172,23 +172,26 @@ impl<'a, S: Spans> FontReader<'a, S> {
         self.lx.error_at(offset, len, kind)
     }
 
-    fn count(&mut self, what: &str) -> Result<(u32, usize), Box<ParseError>> {
+    fn count(&mut self, what: impl FnOnce() -> String) -> Result<(u32, usize), Box<ParseError>> {
         let save = self.lx.pos;
         let Some(t) = self.lx.next() else {
-            return Err(self.expected(what));
+            return Err(self.expected(what()));
         };
         match parse_count(t.text) {
             Some(Ok(n)) => Ok((n, t.offset)),
             Some(Err(kind)) => Err(self.lx.error_at(t.offset, t.text.len(), kind)),
             None => {
                 self.lx.pos = save;
-                Err(self.expected(what))
+                Err(self.expected(what()))
             }
         }
     }
 
     #[inline]
     fn number(&mut self, what: &str) -> Result<f64, Box<ParseError>> {
+        if let Some(v) = self.lx.fast_number() {
+            return Ok(v);
+        }
         let Some(t) = self.lx.next() else {
             return Err(self.expected(what));
         };
@@ -236,7 +239,7 @@ impl<'a, S: Spans> FontReader<'a, S> {
         }
         let is_info = name == INFO_GLYPH;
         let (n_contours, count_off) =
-            self.count(&format!("the number of contours of glyph '{name}'"))?;
+            self.count(|| format!("the number of contours of glyph '{name}'"))?;
         if is_info {
             if self.info_seen {
                 return Err(self.lx.error_at(
@@ -263,11 +266,12 @@ impl<'a, S: Spans> FontReader<'a, S> {
         // Never trust a declared count for allocation: grow as the data arrives.
         let mut contours = Vec::with_capacity((n_contours as usize).min(8));
         for ci in 0..n_contours {
-            let what = format!(
-                "the number of elements of contour {} of glyph '{name}' (it declares {n_contours} contours)",
-                ci + 1
-            );
-            let (n_elems, off) = self.count(&what)?;
+            let (n_elems, off) = self.count(|| {
+                format!(
+                    "the number of elements of contour {} of glyph '{name}' (it declares {n_contours} contours)",
+                    ci + 1
+                )
+            })?;
             if n_elems == 0 {
                 return Err(self.lx.error_at(
                     off,
@@ -314,8 +318,9 @@ impl<'a, S: Spans> FontReader<'a, S> {
                             rt.offset,
                             rt.text.len(),
                             ParseErrorKind::CountMismatch(format!(
-                                "contour {} of glyph '{name}' declares {n_elems} elements but has only {ei}: expected record {} ('l' or 'c'), found {}",
+                                "contour {} of glyph '{name}' declares {} but has only {ei}: expected record {} ('l' or 'c'), found {}",
                                 ci + 1,
+                                plural(n_elems as usize, "element"),
                                 ei + 1,
                                 describe(other)
                             )),
@@ -396,7 +401,7 @@ impl<'a, S: Spans> FontReader<'a, S> {
                     let mut any = false;
                     while !self.lx.at_line_end() {
                         let Some(r) = self.lx.next() else { break };
-                        if r.text.starts_with('/') || parse_real(r.text).is_ok() {
+                        if r.text.starts_with('/') {
                             return Err(self.lx.error_at(
                                 r.offset,
                                 r.text.len(),
@@ -427,9 +432,10 @@ impl<'a, S: Spans> FontReader<'a, S> {
                         t.offset,
                         t.text.len(),
                         ParseErrorKind::CountMismatch(format!(
-                            "glyph '{}' declares {} contours and its last contour {last} elements, but more records follow: expected '/' and the next glyph name, found '{}'",
+                            "glyph '{}' declares {} and its last contour {}, but another record follows: expected '/' and the next glyph name, found '{}'",
                             glyph.name,
-                            glyph.contours.len(),
+                            plural(glyph.contours.len(), "contour"),
+                            plural(last, "element"),
                             t.text
                         )),
                     ));
@@ -627,4 +633,13 @@ pub fn parse_ppe_with_map(src: &str) -> Result<(Encoding, EncodingSourceMap), Bo
         });
     }
     Ok((enc, map))
+}
+
+/// "1 contour", "2 contours".
+fn plural(n: usize, noun: &str) -> String {
+    if n == 1 {
+        format!("1 {noun}")
+    } else {
+        format!("{n} {noun}s")
+    }
 }

@@ -194,6 +194,9 @@ pub fn write_ppe(encoding: &Encoding) -> Result<String, Error> {
     let mut out = String::with_capacity(16 * encoding.entries.len());
     for e in &encoding.entries {
         check_name(&e.name)?;
+        if e.code > 255 && char::from_u32(e.code).is_none() {
+            return Err(Error::InvalidCode(e.code));
+        }
         let _ = writeln!(out, "{}/{}", e.code, e.name);
     }
     Ok(out)
