@@ -18,6 +18,8 @@ pub(crate) struct Cursor<'a> {
     line: u32,
     line_start: usize,
     file: Arc<Path>,
+    /// Where the last number read started.
+    last_token: Option<Location>,
 }
 
 /// C `isspace` for the characters that matter here (ASCII only: the original reads bytes).
@@ -34,6 +36,7 @@ impl<'a> Cursor<'a> {
             line: 1,
             line_start: 0,
             file,
+            last_token: None,
         }
     }
 
@@ -151,10 +154,17 @@ impl<'a> Cursor<'a> {
                 &rest[..len]
             )));
         }
+        self.last_token = Some(self.loc());
         for _ in 0..len {
             self.bump();
         }
         Ok(value)
+    }
+
+    /// Reads a number and returns it with the location of its first character.
+    pub fn number_loc(&mut self, what: &str) -> Res<(f64, Location)> {
+        let v = self.number(what)?;
+        Ok((v, self.last_token.clone().unwrap_or_else(|| self.loc())))
     }
 
     /// Reads three numbers; the message names them as a group: "expected 3 numbers for Eye".
@@ -176,6 +186,12 @@ impl<'a> Cursor<'a> {
             return Err(self.error(format!("number too large for {what}: {v}")));
         }
         Ok(r as i64)
+    }
+
+    /// Reads an integer (see [`Cursor::integer`]) with the location of its first character.
+    pub fn integer_loc(&mut self, what: &str) -> Res<(i64, Location)> {
+        let v = self.integer(what)?;
+        Ok((v, self.last_token.clone().unwrap_or_else(|| self.loc())))
     }
 
     /// Reads a `%s` word: skips white space (newlines included), then takes non-white-space.

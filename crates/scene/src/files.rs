@@ -63,7 +63,9 @@ pub(crate) fn candidates(name: &str, base_dir: Option<&Path>) -> Vec<PathBuf> {
     }
     let mut out = Vec::new();
     if let Some(dir) = base_dir {
-        out.push(dir.join(p));
+        if dir != Path::new(".") {
+            out.push(dir.join(p));
+        }
     }
     let here = p.to_path_buf();
     if !out.contains(&here) {

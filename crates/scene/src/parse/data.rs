@@ -55,9 +55,7 @@ struct IndexRecord {
 
 /// Reads a 1-based vertex index, returned 0-based.
 fn vertex_index(cur: &mut Cursor<'_>, what: &str) -> Res<u32> {
-    cur.skip_ws();
-    let at = cur.loc();
-    let i = cur.integer(what)?;
+    let (i, at) = cur.integer_loc(what)?;
     if !(1..=u32::MAX as i64).contains(&i) {
         return Err(Error::Syntax {
             location: at,
@@ -176,9 +174,7 @@ pub(crate) fn polygons(
         with_data(p, cur, name, "polygon data", at, |p, c, inline| {
             let mut records = Vec::new();
             while !c.at_empty_line() {
-                c.skip_ws();
-                let location = c.loc();
-                let n = c.integer("a polygon's vertex count")?;
+                let (n, location) = c.integer_loc("a polygon's vertex count")?;
                 if n < 3 {
                     return Err(Error::Syntax {
                         location,
@@ -250,9 +246,7 @@ pub(crate) fn triangles(
             let surfaces = if surface == 0 {
                 let mut s = [0u32; 3];
                 for (k, slot) in s.iter_mut().enumerate() {
-                    c.skip_ws();
-                    let s_at = c.loc();
-                    let id = c.integer(&format!(
+                    let (id, s_at) = c.integer_loc(&format!(
                         "a surface id for triangle vertex {} (the object's surface is 0)",
                         k + 1
                     ))?;

@@ -212,9 +212,10 @@ impl Arena {
             return Err(Error::Syntax {
                 location: at.clone(),
                 message: format!(
-                    "{what} names object {id}, but only {n} object{} precede it (expected \
+                    "{what} names object {id}, but only {n} object{} {} it (expected \
                      {lowest}..{n}{})",
                     if n == 1 { "" } else { "s" },
+                    if n == 1 { "precedes" } else { "precede" },
                     if zero_is_last {
                         ", 0 = the last one"
                     } else {

@@ -227,11 +227,11 @@ fn read_view(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<View> {
     let start = cur.loc();
     let mut angles = [0.0; 2];
     for (a, what) in angles.iter_mut().zip(["horizontal", "vertical"]) {
-        let at = cur.clone_pos();
-        *a = cur.number("2 numbers for the view angles")?;
+        let (value, at) = cur.number_loc("2 numbers for the view angles")?;
+        *a = value;
         if !(*a > 0.0 && *a < 90.0) {
             return Err(Error::Syntax {
-                location: cur.loc_of(at),
+                location: at,
                 message: format!(
                     "the {what} view angle is half the field of view and must be between 0 and \
                      90 degrees, found {a}"
@@ -240,7 +240,7 @@ fn read_view(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<View> {
         }
         if !(0.5..=89.5).contains(a) {
             p.warn(
-                cur.loc_of(at),
+                at,
                 format!("the {what} view angle {a} is outside 0.5..89.5 (the original refuses it)"),
             );
         }
@@ -270,7 +270,7 @@ fn read_view(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<View> {
 
 fn read_light(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Light> {
     let location = cur.loc();
-    let ty = cur.integer("light type (1 point, 2 spot, 3 extended, 4 planar)")?;
+    let ty = cur.integer("a light type (1 point, 2 spot, 3 extended or 4 planar)")?;
     if !(1..=4).contains(&ty) {
         return Err(Error::Syntax {
             location,
@@ -311,7 +311,7 @@ fn read_light(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Light> {
 
 fn read_surface(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Surface> {
     let location = cur.loc();
-    let ty = cur.integer("surface type (1 or 2)")?;
+    let ty = cur.integer("a surface type (1 or 2)")?;
     let kind = match ty {
         1 => SurfaceKind::Type1 {
             color: cur.vec3("surface colour")?,
@@ -352,12 +352,12 @@ pub(crate) fn nonzero(cur: &mut Cursor<'_>, what: &str) -> Res<DVec3> {
 
 /// A number that must be positive.
 pub(crate) fn positive(cur: &mut Cursor<'_>, what: &str) -> Res<f64> {
-    let at = cur.clone_pos();
-    let v = cur.number(&format!("a number for the {what}"))?;
+    let (v, at) = cur.number_loc(&format!("a number for the {what}"))?;
     if v <= 0.0 {
-        cur.restore(at);
-        cur.skip_ws();
-        return Err(cur.error(format!("the {what} must be positive, found {v}")));
+        return Err(Error::Syntax {
+            location: at,
+            message: format!("the {what} must be positive, found {v}"),
+        });
     }
     Ok(v)
 }

@@ -46,13 +46,9 @@ fn surface_and_refraction(
     cur: &mut Cursor<'_>,
     allow_zero_surface: bool,
 ) -> Res<(u32, f64)> {
-    cur.skip_ws();
-    let id_loc = cur.loc();
-    let id = cur.integer("a surface id")?;
+    let (id, id_loc) = cur.integer_loc("a surface id")?;
     let surface = p.check_surface(cur, &id_loc, id, allow_zero_surface)?;
-    cur.skip_ws();
-    let r_loc = cur.loc();
-    let refraction = cur.number("a number for the refraction index")?;
+    let (refraction, r_loc) = cur.number_loc("a number for the refraction index")?;
     if refraction <= 0.0 {
         return Err(Error::Syntax {
             location: r_loc,
@@ -97,22 +93,22 @@ fn primitive(p: &mut Parser, cur: &mut Cursor<'_>, ty: i64, location: Location) 
             let what = ["patch", "", "polygon", "triangle"][ty as usize - 3];
             let origin = cur.vec3(&format!("the {what} origin"))?;
             let scale = cur.vec3(&format!("the {what} scale"))?;
-            let name = cur
-                .word(&format!("a {what} data file name or '-' for inline data"))?
-                .to_string();
+            let expect = format!("a {what} data file name or '-' for inline data");
+            let name_at = name_on_this_line(cur, &expect)?;
+            let name = cur.word(&expect)?.to_string();
             p.end_record(cur, &location, what);
             match ty {
-                3 => data::patches(p, cur, &name, origin, scale, &location)?,
-                5 => data::polygons(p, cur, &name, origin, scale, &location)?,
-                _ => data::triangles(p, cur, &name, origin, scale, surface, &location)?,
+                3 => data::patches(p, cur, &name, origin, scale, &name_at)?,
+                5 => data::polygons(p, cur, &name, origin, scale, &name_at)?,
+                _ => data::triangles(p, cur, &name, origin, scale, surface, &name_at)?,
             }
         }
         _ => {
-            let name = cur
-                .word("a text command file name or '-' for inline commands")?
-                .to_string();
+            let expect = "a text command file name or '-' for inline commands";
+            let name_at = name_on_this_line(cur, expect)?;
+            let name = cur.word(expect)?.to_string();
             p.end_record(cur, &location, "text");
-            text::text_object(p, cur, &name, &location)?
+            text::text_object(p, cur, &name, &name_at)?
         }
     };
     p.groups.push(Object {
@@ -124,6 +120,16 @@ fn primitive(p: &mut Parser, cur: &mut Cursor<'_>, ty: i64, location: Location) 
         location,
     });
     Ok(())
+}
+
+/// The data file name must be on the record's line (the original would take the next line's
+/// first word); returns its location.
+fn name_on_this_line(cur: &mut Cursor<'_>, expect: &str) -> Res<Location> {
+    if !cur.token_on_this_line() {
+        return Err(cur.expected(expect));
+    }
+    cur.skip_inline_ws();
+    Ok(cur.loc())
 }
 
 fn cone(p: &mut Parser, cur: &mut Cursor<'_>, location: &Location) -> Res<ObjectKind> {
@@ -163,12 +169,12 @@ fn cone(p: &mut Parser, cur: &mut Cursor<'_>, location: &Location) -> Res<Object
 
 /// A radius that may be zero but not negative.
 fn radius(cur: &mut Cursor<'_>, what: &str) -> Res<f64> {
-    let at = cur.clone_pos();
-    let v = cur.number(&format!("a number for the {what}"))?;
+    let (v, at) = cur.number_loc(&format!("a number for the {what}"))?;
     if v < 0.0 {
-        cur.restore(at);
-        cur.skip_ws();
-        return Err(cur.error(format!("the {what} must not be negative, found {v}")));
+        return Err(Error::Syntax {
+            location: at,
+            message: format!("the {what} must not be negative, found {v}"),
+        });
     }
     Ok(v)
 }
@@ -187,9 +193,7 @@ pub(crate) fn matrix(cur: &mut Cursor<'_>, what: &str) -> Res<Option<Transform>>
 }
 
 fn transform(p: &mut Parser, cur: &mut Cursor<'_>, location: Location) -> Res<()> {
-    cur.skip_ws();
-    let id_loc = cur.loc();
-    let id = cur.integer("an object id for the transform (0 = the last object)")?;
+    let (id, id_loc) = cur.integer_loc("an object id for the transform (0 = the last object)")?;
     let t = matrix(cur, "transform matrix")?;
     p.end_record(cur, &location, "transform");
     let node = p.groups.resolve(id, true, "the transform", &id_loc)?;
@@ -219,9 +223,7 @@ fn transform(p: &mut Parser, cur: &mut Cursor<'_>, location: Location) -> Res<()
 }
 
 fn group_code(cur: &mut Cursor<'_>, what: &str, max: i64) -> Res<i64> {
-    cur.skip_ws();
-    let at = cur.loc();
-    let code = cur.integer(what)?;
+    let (code, at) = cur.integer_loc(what)?;
     if !(0..=max).contains(&code) {
         return Err(Error::Syntax {
             location: at,
@@ -233,9 +235,7 @@ fn group_code(cur: &mut Cursor<'_>, what: &str, max: i64) -> Res<i64> {
 
 /// Surface id and refraction of a CSG node or list: surface 0 means "none of its own".
 fn group_header(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<(u32, f64)> {
-    cur.skip_ws();
-    let at = cur.loc();
-    let id = cur.integer("a surface id (0 = none)")?;
+    let (id, at) = cur.integer_loc("a surface id (0 = none)")?;
     let surface = p.check_surface(cur, &at, id, true)?;
     let refraction = cur.number("a number for the refraction index")?;
     Ok((surface, refraction))
@@ -246,9 +246,9 @@ fn csg(p: &mut Parser, cur: &mut Cursor<'_>, location: Location) -> Res<()> {
     match code {
         0 => {
             let (surface, refraction) = group_header(p, cur)?;
-            cur.skip_ws();
-            let at = cur.loc();
-            let op = match cur.integer("a CSG operation (0 union, 1 difference, 2 intersection)")? {
+            let (op, at) =
+                cur.integer_loc("a CSG operation (0 union, 1 difference, 2 intersection)")?;
+            let op = match op {
                 0 => CsgOp::Union,
                 1 => CsgOp::Difference,
                 2 => CsgOp::Intersection,

@@ -16,9 +16,7 @@ pub(crate) fn read_texture(
     source: TextureSource,
     location: Location,
 ) -> Res<()> {
-    cur.skip_ws();
-    let ty_at = cur.loc();
-    let ty = cur.integer("a texture type (0-20)")?;
+    let (ty, ty_at) = cur.integer_loc("a texture type (0-20)")?;
     if !(0..=20).contains(&ty) {
         return Err(Error::Syntax {
             location: ty_at,
@@ -26,10 +24,8 @@ pub(crate) fn read_texture(
         });
     }
     let name = texture_kind_name(ty as u32);
-    cur.skip_ws();
-    let id_at = cur.loc();
     let inline = source == TextureSource::Inline;
-    let id = cur.integer(if inline {
+    let (id, id_at) = cur.integer_loc(if inline {
         "an object id for the texture (0 = the last object)"
     } else {
         "an object id for the texture"
@@ -178,16 +174,12 @@ fn params(p: &mut Parser, cur: &mut Cursor<'_>, ty: u32, name: &str) -> Res<Text
 }
 
 fn surface(p: &mut Parser, cur: &mut Cursor<'_>, name: &str) -> Res<u32> {
-    cur.skip_ws();
-    let at = cur.loc();
-    let id = cur.integer(&format!("a surface id for the {name} texture"))?;
+    let (id, at) = cur.integer_loc(&format!("a surface id for the {name} texture"))?;
     p.check_surface(cur, &at, id, false)
 }
 
 fn octaves(cur: &mut Cursor<'_>, name: &str) -> Res<u32> {
-    cur.skip_ws();
-    let at = cur.loc();
-    let n = cur.integer(&format!("a number for the {name} octaves"))?;
+    let (n, at) = cur.integer_loc(&format!("a number for the {name} octaves"))?;
     if !(0..=64).contains(&n) {
         return Err(Error::Syntax {
             location: at,
@@ -198,9 +190,7 @@ fn octaves(cur: &mut Cursor<'_>, name: &str) -> Res<u32> {
 }
 
 fn axis(cur: &mut Cursor<'_>, which: &str) -> Res<u8> {
-    cur.skip_ws();
-    let at = cur.loc();
-    let a = cur.integer(&format!("a number for the IMAGEMAP {which} axis"))?;
+    let (a, at) = cur.integer_loc(&format!("a number for the IMAGEMAP {which} axis"))?;
     if !(0..=2).contains(&a) {
         return Err(Error::Syntax {
             location: at,

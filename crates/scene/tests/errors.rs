@@ -1,0 +1,222 @@
+//! Exact messages for typical mistakes. Each expected text was written from the input by hand
+//! (line and column counted in the input shown), not copied from the parser's output.
+
+mod common;
+use common::*;
+
+/// The base scene with line `n` (1-based) replaced.
+fn with_line(n: usize, line: &str) -> String {
+    let base = scene_with_objects("1 1 1 0 0 0 1\n\n");
+    let mut lines: Vec<&str> = base.split('\n').collect();
+    lines[n - 1] = line;
+    lines.join("\n")
+}
+
+#[test]
+fn bad_number_in_eye() {
+    assert_eq!(
+        error_of(&with_line(2, "25 x 7")),
+        "scene.sff:2:4: expected 3 numbers for Eye, found 'x'"
+    );
+}
+
+#[test]
+fn view_angle_is_a_half_angle() {
+    assert_eq!(
+        error_of(&with_line(5, "30 95")),
+        "scene.sff:5:4: the vertical view angle is half the field of view and must be between 0 \
+         and 90 degrees, found 95"
+    );
+}
+
+#[test]
+fn unknown_light_type() {
+    assert_eq!(
+        error_of(&with_line(10, "7 0 60 60 0.9 0.9 0.9")),
+        "scene.sff:10:1: unknown light type 7 (expected 1 point, 2 spot, 3 extended or 4 planar)"
+    );
+}
+
+#[test]
+fn spaces_do_not_end_a_list() {
+    // Line 11 should be empty; with spaces the reader goes on to 'Surfaces'.
+    assert_eq!(
+        error_of(&with_line(11, "   ")),
+        "scene.sff:11:4: expected a light type (1 point, 2 spot, 3 extended or 4 planar), found \
+         end of line (next: 'Surfaces' on line 12); note: line 11 holds only white space, which \
+         does not end a list (make it empty)"
+    );
+}
+
+#[test]
+fn missing_number_at_end_of_record() {
+    assert_eq!(
+        error_of(&with_line(10, "1 0 60 60 0.9 0.9")),
+        "scene.sff:10:18: expected 3 numbers for light brightness, found end of line (next: \
+         'Surfaces' on line 12)"
+    );
+}
+
+#[test]
+fn surface_that_does_not_exist() {
+    assert_eq!(
+        error_of(&with_line(17, "1 5 1 0 0 0 1")),
+        "scene.sff:17:3: surface 5 does not exist (the scene defines 2 surfaces)"
+    );
+}
+
+#[test]
+fn unknown_object_type() {
+    assert_eq!(
+        error_of(&with_line(17, "9 1 1 0 0 0 1")),
+        "scene.sff:17:1: unknown object type 9 (expected 1 sphere, 2 box, 3 patches, 4 \
+         cone/cylinder, 5 polygons, 6 triangles, 7 text, 64 texture, 65 transform, 66 CSG or 67 \
+         list)"
+    );
+}
+
+#[test]
+fn negative_radius() {
+    assert_eq!(
+        error_of(&with_line(17, "1 1 1 0 0 0 -2")),
+        "scene.sff:17:13: the sphere radius must be positive, found -2"
+    );
+}
+
+#[test]
+fn at_names_every_missing_setting() {
+    let s = scene_with_objects("7 1 1 -\nFONT x.ppf\nAT 0 0 0 \"a\"\n");
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:19:1: AT needs ORIENTATION, SCALE, SPACING and ENCODING to be given first \
+         (ORIENTATION, SCALE, SPACING, FONT and ENCODING must all precede the first AT of the \
+         scene)"
+    );
+}
+
+#[test]
+fn unterminated_string() {
+    let s = scene_with_objects(
+        "7 1 1 -\nSPACING 0 SCALE 1 1 1 ORIENTATION 1 0 0 0 1 0 0 0 1 FONT f ENCODING e\n\
+         AT 0 0 0 \"abc\n\n",
+    );
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:19:10: unterminated AT string: no closing '\"' on this line (there is no \
+         escape for '\"' inside a string)"
+    );
+}
+
+#[test]
+fn unknown_text_command() {
+    let s = scene_with_objects("7 1 1 -\nSPACING 0.1 COLOUR 1 0 0\n\n");
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:18:13: unknown text command 'COLOUR' (expected ORIENTATION, SCALE, SPACING, \
+         FONT, ENCODING or AT)"
+    );
+}
+
+#[test]
+fn dependent_orientation() {
+    let s = scene_with_objects("7 1 1 -\nORIENTATION 1 0 0 2 0 0 0 0 1\n\n");
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:18:1: the ORIENTATION vectors are linearly dependent (advance, up and \
+         extrusion must not lie in one plane)"
+    );
+}
+
+#[test]
+fn polygon_index_out_of_range() {
+    let s = scene_with_objects(
+        "5 1 1 0 0 0 1 1 1 -\n4 1 2 3 5\n\n1 0 1\n1 0 -1\n-1 0 -1\n-1 0 1\n\n\n",
+    );
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:18:1: this polygon uses vertex 5, but the data gives 4 vertices"
+    );
+}
+
+#[test]
+fn missing_data_file() {
+    let s = scene_with_objects("5 1 1 0 0 0 1 1 1 no-such-file.pol\n\n");
+    let e = error_of(&s);
+    assert!(
+        e.starts_with("scene.sff:17:19: cannot read polygon data 'no-such-file.pol': "),
+        "{e}"
+    );
+}
+
+#[test]
+fn data_file_name_missing() {
+    let s = scene_with_objects("5 1 1 0 0 0 1 1 1\n4 1 2 3 4\n\n");
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:17:18: expected a polygon data file name or '-' for inline data, found end of \
+         line (next: '4' on line 18)"
+    );
+}
+
+#[test]
+fn csg_never_closed() {
+    let s = scene_with_objects("66 0 0 1 0\n1 1 1 0 0 0 1\n66 1\n1 1 1 1 0 0 1\n\n");
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:17:1: this CSG node is never closed (66 2 is missing before the end of the \
+         objects)"
+    );
+}
+
+#[test]
+fn csg_next_without_open() {
+    let s = scene_with_objects("1 1 1 0 0 0 1\n66 1\n\n");
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:18:1: 66 1 (second CSG operand) without an open CSG node (66 0)"
+    );
+}
+
+#[test]
+fn transform_of_a_later_object() {
+    let s = scene_with_objects("1 1 1 0 0 0 1\n65 3 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n\n");
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:18:4: the transform names object 3, but only 1 object precedes it (expected \
+         0..1, 0 = the last one)"
+    );
+}
+
+#[test]
+fn unknown_texture_type() {
+    let s = scene_with_objects("1 1 1 0 0 0 1\n64 25 0 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n\n");
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:18:4: unknown texture type 25 (expected 0-20)"
+    );
+}
+
+#[test]
+fn text_block_swallows_the_list_end() {
+    // The empty line after the AT ends the text block, not the Objects list.
+    let s = scene_with_objects(
+        "7 1 1 -\nSPACING 0 SCALE 1 1 1 ORIENTATION 1 0 0 0 1 0 0 0 1 FONT f ENCODING e\n\
+         AT 0 0 0 \"a\"\n\nTextures\n\n",
+    );
+    assert_eq!(
+        error_of(&s),
+        "scene.sff:21:1: expected an object type (1-7, 64-67), found 'Textures'; note: the \
+         white-space line 20 ended the text block before it, so the Objects list goes on (end it \
+         with another empty line)"
+    );
+}
+
+#[test]
+fn no_surfaces() {
+    let s = "View\n0 0 10\n0 0 0\n0 1 0\n30 30\nColors\n0 0 0\n0 0 0\nLights\n\nSurfaces\n\n\
+             Objects\n1 1 1 0 0 0 1\n\n";
+    assert_eq!(
+        error_of(s),
+        "scene.sff:12:1: the scene defines no surfaces (the Surfaces list is empty)"
+    );
+}
