@@ -156,8 +156,12 @@ pub(crate) fn parse(text: &str, path: Option<&Path>) -> Res<(Scene, Vec<Warning>
     if has_texture_section {
         cur.advance();
         list(&mut cur, |cur| {
-            let at = cur.loc();
-            texture::read_texture(&mut p, cur, TextureSource::Section, at)
+            let mut probe = cur.loc();
+            if cur.line_is_blank() {
+                cur.skip_ws();
+                probe = cur.loc();
+            }
+            texture::read_texture(&mut p, cur, TextureSource::Section, probe)
         })?;
     }
 
@@ -269,8 +273,8 @@ fn read_view(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<View> {
 }
 
 fn read_light(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Light> {
-    let location = cur.loc();
-    let ty = cur.integer("a light type (1 point, 2 spot, 3 extended or 4 planar)")?;
+    let (ty, location) =
+        cur.integer_loc("a light type (1 point, 2 spot, 3 extended or 4 planar)")?;
     if !(1..=4).contains(&ty) {
         return Err(Error::Syntax {
             location,
@@ -310,8 +314,7 @@ fn read_light(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Light> {
 }
 
 fn read_surface(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Surface> {
-    let location = cur.loc();
-    let ty = cur.integer("a surface type (1 or 2)")?;
+    let (ty, location) = cur.integer_loc("a surface type (1 or 2)")?;
     let kind = match ty {
         1 => SurfaceKind::Type1 {
             color: cur.vec3("surface colour")?,

@@ -8,9 +8,8 @@ use crate::model::*;
 
 /// Reads one record of the Objects list.
 pub(crate) fn read_object(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<()> {
-    let location = cur.loc();
     let after_text = p.text_block_end.take();
-    let ty = match cur.integer("an object type (1-7, 64-67)") {
+    let (ty, location) = match cur.integer_loc("an object type (1-7, 64-67)") {
         Ok(t) => t,
         Err(Error::Syntax { location, message }) => {
             let message = match after_text {
