@@ -73,13 +73,40 @@ impl PrismInstance {
 
     /// Nearest hit with `t` in `(t_min, t_max)`.
     pub fn intersect(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit> {
-        crate::reference::intersect(self, ray, t_min, t_max)
+        let l = self.frame.ray(ray);
+        let mut first = None;
+        crate::fast::intersect_local(&self.figure, l.origin, l.dir, t_min, t_max, &mut (), |h| {
+            first = Some(h);
+            false
+        });
+        first
     }
 
     /// Appends all crossings with `t` in `(t_min, t_max)` in increasing `t` (for CSG); they
     /// alternate enter/leave.
     pub fn intersect_all(&self, ray: &Ray, t_min: f64, t_max: f64, out: &mut Vec<Hit>) {
-        crate::reference::intersect_all(self, ray, t_min, t_max, out)
+        let l = self.frame.ray(ray);
+        crate::fast::intersect_local(&self.figure, l.origin, l.dir, t_min, t_max, &mut (), |h| {
+            out.push(h);
+            true
+        });
+    }
+
+    /// [`PrismInstance::intersect_all`], also counting what the fast path did into `stats`
+    /// (a separate monomorphisation: the plain entry points carry no counters).
+    pub fn intersect_all_with_stats(
+        &self,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        out: &mut Vec<Hit>,
+        stats: &mut crate::FastStats,
+    ) {
+        let l = self.frame.ray(ray);
+        crate::fast::intersect_local(&self.figure, l.origin, l.dir, t_min, t_max, stats, |h| {
+            out.push(h);
+            true
+        });
     }
 
     /// Whether a world point is inside the closed solid (caps included).

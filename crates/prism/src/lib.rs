@@ -14,12 +14,15 @@
 //! every prism is a right prism along local +w.
 
 mod error;
+mod fast;
 mod figure;
 mod hit;
 mod instance;
 mod placement;
 mod ray;
 pub mod reference;
+mod solve;
+mod stats;
 
 pub use error::Error;
 pub use figure::PreparedFigure;
@@ -28,3 +31,4 @@ pub use hit::{Hit, HitPart};
 pub use instance::PrismInstance;
 pub use placement::{LocalFrame, Placement, MIN_RELATIVE_DET};
 pub use ray::{Aabb, Ray};
+pub use stats::FastStats;

@@ -1,6 +1,10 @@
 //! The prepared figure: a glyph outline made ready for fast ray queries, built once per glyph
 //! and shared by every instance through `Arc`.
 
+mod bvh;
+mod piece;
+pub(crate) mod query;
+
 use kurbo::{CubicBez, ParamCurve, ParamCurveDeriv, Point, Rect, Vec2};
 use prismtext_ppf::{Element, FillRule, Glyph, Segment};
 
@@ -13,6 +17,10 @@ pub struct PreparedFigure {
     bounds: Rect,
     /// The original elements resolved to segments, per contour (for normals and the reference).
     segments: Vec<Vec<Segment>>,
+    /// Monotone pieces in BVH leaf order.
+    pub(crate) pieces: Vec<piece::Piece>,
+    /// BVH over `pieces`, root first (empty for an empty figure).
+    pub(crate) nodes: Vec<bvh::Node>,
 }
 
 impl PreparedFigure {
@@ -48,10 +56,22 @@ impl PreparedFigure {
             segments.push(contour.segments().collect());
         }
         let bounds = glyph.bounding_box().unwrap_or(Rect::ZERO);
+        let mut pieces = Vec::new();
+        for (ci, contour) in segments.iter().enumerate() {
+            for (ei, seg) in contour.iter().enumerate() {
+                piece::split_segment(seg, ci as u32, ei as u32, &mut pieces);
+            }
+        }
+        if pieces.len() > u32::MAX as usize / 2 {
+            return Err(Error::FigureTooLarge { what: "pieces" });
+        }
+        let (nodes, pieces) = bvh::build(pieces);
         Ok(PreparedFigure {
             fill,
             bounds,
             segments,
+            pieces,
+            nodes,
         })
     }
 
@@ -86,7 +106,39 @@ impl PreparedFigure {
 
     /// Point-in-figure (em units) under the figure's fill rule.
     pub fn contains_2d(&self, p: Point) -> bool {
-        crate::reference::contains_2d(self, p)
+        self.fill.is_inside(self.winding_2d(p))
+    }
+
+    /// Winding number of the outline around `p` (em units); 0 outside the figure's box. On the
+    /// outline itself the answer is one of the two adjacent values, consistently with the ray
+    /// queries' half-open rule.
+    pub fn winding_2d(&self, p: Point) -> i32 {
+        use query::{Line, Reach};
+        if !(p.x >= self.bounds.x0
+            && p.x <= self.bounds.x1
+            && p.y >= self.bounds.y0
+            && p.y <= self.bounds.y1)
+        {
+            return 0;
+        }
+        // Horizontal line through p; count the pieces on the nearer side of the box.
+        let forward = p.x - self.bounds.x0 <= self.bounds.x1 - p.x;
+        let line = Line {
+            o: p,
+            e: Vec2::new(if forward { 1.0 } else { -1.0 }, 0.0),
+            g_a: 0.0,
+            g_b: 0.0,
+        };
+        if let Reach::Miss = self.reach(&line) {
+            return 0;
+        }
+        let mut none = NoCrossings;
+        self.line_query(&line, &mut none, &mut ())
+    }
+
+    /// Number of monotone pieces the outline was split into.
+    pub fn piece_count(&self) -> usize {
+        self.pieces.len()
     }
 
     /// Heap and inline bytes used by this figure.
@@ -98,6 +150,8 @@ impl PreparedFigure {
                 .iter()
                 .map(|s| s.capacity() * std::mem::size_of::<Segment>())
                 .sum::<usize>()
+            + self.pieces.capacity() * std::mem::size_of::<piece::Piece>()
+            + self.nodes.capacity() * std::mem::size_of::<bvh::Node>()
     }
 
     /// Exact `(min, max)` of `dir · p` over the outline (em units times |dir|); `(0, 0)` for an
@@ -157,6 +211,14 @@ impl PreparedFigure {
             }
         }
     }
+}
+
+/// A crossing sink for queries whose stretch is empty (point queries).
+struct NoCrossings;
+
+impl query::CrossingSink for NoCrossings {
+    #[inline(always)]
+    fn push(&mut self, _c: query::Crossing) {}
 }
 
 /// Parameters in (0, 1) where `dir · c'(s) = 0`.

@@ -1,6 +1,8 @@
 //! Shared helpers for the integration tests.
 #![allow(dead_code)]
 
+pub mod oracle;
+
 use std::sync::Arc;
 
 use kurbo::Point;

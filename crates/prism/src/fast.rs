@@ -1,0 +1,225 @@
+//! The fast intersector: the paper's walk (cap planes, projection along the extrusion, 2D
+//! crossings, ordered walk) on top of the prepared figure's line query.
+//!
+//! Everything happens in the instance's local frame, where the prism is `F × [0, 1]` and the
+//! projection along the extrusion simply drops `w`. The projected ray is scaled so that its
+//! largest component is ±1 (scale-free), and the ray parameter of a crossing is recovered as
+//! `t = g / (m |e|²)`, never by dividing by one small component.
+
+use arrayvec::ArrayVec;
+use glam::DVec3;
+use kurbo::{Point, Vec2};
+
+use crate::figure::query::{Crossing, CrossingSink, Line, Reach};
+use crate::stats::Sink;
+use crate::{Hit, HitPart, PreparedFigure};
+
+/// Crossings on the stack for the common case, spilling to the heap for huge glyphs.
+#[derive(Default)]
+pub(crate) struct CrossBuf {
+    small: ArrayVec<Crossing, 24>,
+    big: Vec<Crossing>,
+}
+
+impl CrossingSink for CrossBuf {
+    #[inline]
+    fn push(&mut self, c: Crossing) {
+        if self.big.is_empty() {
+            if let Err(e) = self.small.try_push(c) {
+                self.big.extend_from_slice(&self.small);
+                self.big.push(e.element());
+            }
+        } else {
+            self.big.push(c);
+        }
+    }
+}
+
+impl CrossBuf {
+    fn as_mut_slice(&mut self) -> &mut [Crossing] {
+        if self.big.is_empty() {
+            &mut self.small
+        } else {
+            &mut self.big
+        }
+    }
+}
+
+/// Insertion sort by position: the lists are short, and it is stable.
+#[inline]
+fn sort_by_g(xs: &mut [Crossing]) {
+    if xs.len() > 32 {
+        xs.sort_by(|a, b| a.g.total_cmp(&b.g));
+        return;
+    }
+    for i in 1..xs.len() {
+        let c = xs[i];
+        let mut j = i;
+        while j > 0 && xs[j - 1].g > c.g {
+            xs[j] = xs[j - 1];
+            j -= 1;
+        }
+        xs[j] = c;
+    }
+}
+
+/// Calls `emit` for every surface crossing of the local ray `o + t d` in `(t_min, t_max)`, in
+/// increasing `t`, until `emit` returns false.
+#[inline]
+pub(crate) fn intersect_local<S: Sink>(
+    fig: &PreparedFigure,
+    o: DVec3,
+    d: DVec3,
+    t_min: f64,
+    t_max: f64,
+    sink: &mut S,
+    mut emit: impl FnMut(Hit) -> bool,
+) {
+    sink.count(|s| s.rays += 1);
+    // Step 1: the cap planes w = 0 and w = 1.
+    let (t_lo, t_hi, lo_part, hi_part) = if d.z != 0.0 {
+        let t0 = -o.z / d.z;
+        let t1 = (1.0 - o.z) / d.z;
+        if d.z > 0.0 {
+            (t0, t1, HitPart::BaseCap, HitPart::TopCap)
+        } else {
+            (t1, t0, HitPart::TopCap, HitPart::BaseCap)
+        }
+    } else if o.z > 0.0 && o.z < 1.0 {
+        // Parallel to the caps, between them: no cap hits (the infinite ends never match).
+        (
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            HitPart::BaseCap,
+            HitPart::TopCap,
+        )
+    } else {
+        sink.count(|s| s.rays_rejected_early += 1);
+        return;
+    };
+    let a = t_lo.max(t_min);
+    let b = t_hi.min(t_max);
+    if a >= b || a.is_nan() || b.is_nan() || fig.nodes.is_empty() {
+        sink.count(|s| s.rays_rejected_early += 1);
+        return;
+    }
+    let start_cap = t_lo > t_min && t_lo < t_max;
+    let end_cap = t_hi < t_max && t_hi > t_min;
+    let o2 = Point::new(o.x, o.y);
+    let m = d.x.abs().max(d.y.abs());
+    if m == 0.0 {
+        // Step 2 degenerates: the projection of the ray is the point o2.
+        sink.count(|s| s.rays_point_projection += 1);
+        if fig.contains_2d(o2) {
+            if start_cap
+                && !emit(Hit {
+                    t: t_lo,
+                    entering: true,
+                    part: lo_part,
+                })
+            {
+                return;
+            }
+            if end_cap {
+                emit(Hit {
+                    t: t_hi,
+                    entering: false,
+                    part: hi_part,
+                });
+            }
+        }
+        return;
+    }
+    // Steps 2–3: the projected line, its needed stretch (a, b) in units of g.
+    let e = Vec2::new(d.x / m, d.y / m);
+    let k = m * e.dot(e); // t = g / k
+    let mut line = Line {
+        o: o2,
+        e,
+        g_a: a * k,
+        g_b: b * k,
+    };
+    let (g_min, g_max) = match fig.reach(&line) {
+        Reach::Miss => {
+            sink.count(|s| s.rays_rejected_early += 1);
+            return;
+        }
+        Reach::Extent(lo, hi) => (lo, hi),
+    };
+    // The winding at g_a needs every crossing on one side of it: take the shorter side.
+    let forward = line.g_a - g_min <= g_max - line.g_b;
+    let mut buf = CrossBuf::default();
+    let mut w = if forward {
+        fig.line_query(&line, &mut buf, sink)
+    } else {
+        line = Line {
+            o: o2,
+            e: -e,
+            g_a: -line.g_b,
+            g_b: -line.g_a,
+        };
+        let w_b = fig.line_query(&line, &mut buf, sink);
+        let xs = buf.as_mut_slice();
+        let mut w = w_b;
+        for c in xs.iter_mut() {
+            w += c.sign;
+            c.sign = -c.sign;
+            c.g = -c.g;
+        }
+        w
+    };
+    // Step 4: sort by distance.
+    let xs = buf.as_mut_slice();
+    sort_by_g(xs);
+    // Step 5: walk.
+    let fill = fig.fill_rule();
+    let mut inside = fill.is_inside(w);
+    if inside
+        && start_cap
+        && !emit(Hit {
+            t: t_lo,
+            entering: true,
+            part: lo_part,
+        })
+    {
+        return;
+    }
+    let mut i = 0;
+    while i < xs.len() {
+        let g = xs[i].g;
+        let mut state = inside;
+        let mut flip = &xs[i];
+        while i < xs.len() && xs[i].g == g {
+            w += xs[i].sign;
+            let now = fill.is_inside(w);
+            if now != state {
+                state = now;
+                flip = &xs[i];
+            }
+            i += 1;
+        }
+        if state != inside {
+            inside = state;
+            let pc = &fig.pieces[flip.piece as usize];
+            let hit = Hit {
+                t: g / k,
+                entering: inside,
+                part: HitPart::Side {
+                    contour: pc.contour,
+                    element: pc.element,
+                    param: pc.element_param(flip.s),
+                },
+            };
+            if !emit(hit) {
+                return;
+            }
+        }
+    }
+    if inside && end_cap {
+        emit(Hit {
+            t: t_hi,
+            entering: false,
+            part: hi_part,
+        });
+    }
+}

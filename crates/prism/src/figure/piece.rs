@@ -1,0 +1,156 @@
+//! Monotone pieces: every element split, once at load time, at the parameters where its x or y
+//! derivative vanishes. A piece is monotone in x and in y, so its tight box is the box of its
+//! two end points, and it crosses any axis-parallel line at most once.
+
+use kurbo::{CubicBez, ParamCurve, Point};
+use prismtext_ppf::Segment;
+
+/// One monotone piece of an element (em units, glyph frame).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Piece {
+    /// Bézier control points; a line piece has `p[1] == p[0]` and `p[2] == p[3]` (unused).
+    pub p: [Point; 4],
+    /// Element parameters of the piece's start and end (piece parameter s maps to
+    /// `s0 + (s1 - s0) * s`).
+    pub s0: f64,
+    /// See `s0`.
+    pub s1: f64,
+    /// Contour index.
+    pub contour: u32,
+    /// Element index within the contour.
+    pub element: u32,
+    /// Whether this is a cubic (else a straight segment).
+    pub cubic: bool,
+}
+
+impl Piece {
+    /// Smallest corner of the tight box (monotone: the box of the end points).
+    #[inline]
+    pub fn lo(&self) -> Point {
+        Point::new(self.p[0].x.min(self.p[3].x), self.p[0].y.min(self.p[3].y))
+    }
+
+    /// Largest corner of the tight box.
+    #[inline]
+    pub fn hi(&self) -> Point {
+        Point::new(self.p[0].x.max(self.p[3].x), self.p[0].y.max(self.p[3].y))
+    }
+
+    /// The element parameter of piece parameter `s`.
+    #[inline]
+    pub fn element_param(&self, s: f64) -> f64 {
+        (self.s0 + (self.s1 - self.s0) * s).clamp(0.0, 1.0)
+    }
+
+    /// Point at piece parameter `s` (Bernstein form).
+    #[inline]
+    pub fn eval(&self, s: f64) -> Point {
+        if !self.cubic {
+            return self.p[0].lerp(self.p[3], s);
+        }
+        let mt = 1.0 - s;
+        let [p0, p1, p2, p3] = self.p.map(|p| p.to_vec2());
+        (p0 * (mt * mt * mt) + (p1 * (mt * mt * 3.0) + (p2 * (mt * 3.0) + p3 * s) * s) * s)
+            .to_point()
+    }
+}
+
+/// Appends the monotone pieces of one element. Degenerate elements (zero length) give none:
+/// they cannot change any winding number.
+pub(crate) fn split_segment(seg: &Segment, contour: u32, element: u32, out: &mut Vec<Piece>) {
+    match *seg {
+        Segment::Line(l) => {
+            if l.p0 != l.p1 {
+                out.push(Piece {
+                    p: [l.p0, l.p0, l.p1, l.p1],
+                    s0: 0.0,
+                    s1: 1.0,
+                    contour,
+                    element,
+                    cubic: false,
+                });
+            }
+        }
+        Segment::Cubic(c) => split_cubic(&c, contour, element, out),
+    }
+}
+
+fn split_cubic(c: &CubicBez, contour: u32, element: u32, out: &mut Vec<Piece>) {
+    if c.p0 == c.p1 && c.p1 == c.p2 && c.p2 == c.p3 {
+        return;
+    }
+    // Split parameters and, per split, which coordinate has its extremum there.
+    let mut splits: Vec<(f64, bool, bool)> = Vec::with_capacity(4);
+    let d0 = c.p1 - c.p0;
+    let d1 = c.p2 - c.p1;
+    let d2 = c.p3 - c.p2;
+    for (is_x, (a, b, cc)) in [(true, (d0.x, d1.x, d2.x)), (false, (d0.y, d1.y, d2.y))] {
+        for s in derivative_roots(a, b, cc) {
+            if let Some(e) = splits.iter_mut().find(|e| (e.0 - s).abs() < 1e-12) {
+                if is_x {
+                    e.1 = true;
+                } else {
+                    e.2 = true;
+                }
+            } else {
+                splits.push((s, is_x, !is_x));
+            }
+        }
+    }
+    splits.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut s_prev = 0.0;
+    let mut prev_flags = (false, false);
+    let n = splits.len();
+    let ends = splits
+        .iter()
+        .copied()
+        .chain(std::iter::once((1.0, false, false)));
+    for (i, (s_next, fx, fy)) in ends.enumerate() {
+        let mut sub = c.subsegment(s_prev..s_next);
+        // Pin the end points exactly (shared vertices must be bit-identical).
+        if i == 0 {
+            sub.p0 = c.p0;
+        }
+        if i == n {
+            sub.p3 = c.p3;
+        }
+        // At an extremum the derivative of that coordinate is zero: make it exactly so, which
+        // keeps the piece monotone despite rounding in the split.
+        if prev_flags.0 {
+            sub.p1.x = sub.p0.x;
+        }
+        if prev_flags.1 {
+            sub.p1.y = sub.p0.y;
+        }
+        if fx {
+            sub.p2.x = sub.p3.x;
+        }
+        if fy {
+            sub.p2.y = sub.p3.y;
+        }
+        if i > 0 {
+            // Start exactly where the previous piece ended.
+            sub.p0 = out.last().map_or(sub.p0, |p: &Piece| p.p[3]);
+        }
+        out.push(Piece {
+            p: [sub.p0, sub.p1, sub.p2, sub.p3],
+            s0: s_prev,
+            s1: s_next,
+            contour,
+            element,
+            cubic: true,
+        });
+        s_prev = s_next;
+        prev_flags = (fx, fy);
+    }
+}
+
+/// Roots in (0, 1) of the Bernstein quadratic `a (1-s)² + 2 b s (1-s) + c s²`.
+pub(crate) fn derivative_roots(a: f64, b: f64, c: f64) -> impl Iterator<Item = f64> {
+    let qa = a - 2.0 * b + c;
+    let qb = 2.0 * (b - a);
+    let (r, n) = crate::solve::quadratic_roots(qa, qb, a);
+    r.into_iter()
+        .take(n)
+        .filter(|s| *s > 1e-12 && *s < 1.0 - 1e-12)
+}

@@ -1,0 +1,303 @@
+//! The core 2D query: crossings of a line with the figure's pieces, in the frame where the line
+//! is an axis.
+//!
+//! For a line through `o` with direction `e`, every point `P` gets two coordinates:
+//! `h(P) = e × (P − o)` (signed distance across the line, times |e|) and
+//! `g(P) = e · (P − o)` (position along it, times |e|). A piece crosses the line where the
+//! Bernstein polynomial of `h` changes class, class = `h >= 0`. Each vertex is classified once by
+//! the same expression whatever piece it belongs to, so a line through a vertex counts it exactly
+//! once and a tangent line counts zero or two crossings: parity and winding are always
+//! consistent (the half-open endpoint rule, in its sign form).
+//!
+//! The query needs the winding number at one point `g_a` of the line and the crossings in
+//! `(g_a, g_b)`. Pieces before `g_a` only contribute their net sign (end-point classes, no
+//! solve); pieces past `g_b` are skipped.
+
+use kurbo::{Point, Vec2};
+
+use super::bvh::Node;
+use super::piece::Piece;
+use super::PreparedFigure;
+use crate::solve::{bracketed_root, quadratic_roots, Cubic};
+use crate::stats::Sink;
+
+/// A line query: line `o + λ e`, winding wanted at `g = g_a`, crossings in `(g_a, g_b)`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Line {
+    /// A point on the line (em).
+    pub o: Point,
+    /// Direction (any length; scale it so its largest component is ±1).
+    pub e: Vec2,
+    /// Start of the needed stretch, in units of `g` (may be −inf).
+    pub g_a: f64,
+    /// End of the needed stretch, in units of `g` (may be +inf).
+    pub g_b: f64,
+}
+
+impl Line {
+    #[inline(always)]
+    fn h(&self, p: Point) -> f64 {
+        self.e.x * (p.y - self.o.y) - self.e.y * (p.x - self.o.x)
+    }
+
+    #[inline(always)]
+    fn g(&self, p: Point) -> f64 {
+        self.e.x * (p.x - self.o.x) + self.e.y * (p.y - self.o.y)
+    }
+
+    /// Corners of a box giving the extremes of the computed `h` and `g` (floating-point
+    /// arithmetic is monotone, so the computed values at any point of the box lie between the
+    /// computed values at these corners).
+    #[inline(always)]
+    fn box_extremes(&self, lo: Point, hi: Point) -> (f64, f64, f64, f64) {
+        let (ex, ey) = (self.e.x >= 0.0, self.e.y >= 0.0);
+        let h_max = self.h(Point::new(
+            if ey { lo.x } else { hi.x },
+            if ex { hi.y } else { lo.y },
+        ));
+        let h_min = self.h(Point::new(
+            if ey { hi.x } else { lo.x },
+            if ex { lo.y } else { hi.y },
+        ));
+        let g_max = self.g(Point::new(
+            if ex { hi.x } else { lo.x },
+            if ey { hi.y } else { lo.y },
+        ));
+        let g_min = self.g(Point::new(
+            if ex { lo.x } else { hi.x },
+            if ey { lo.y } else { hi.y },
+        ));
+        (h_min, h_max, g_min, g_max)
+    }
+}
+
+/// One crossing in the needed stretch.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub(crate) struct Crossing {
+    /// Position along the line, units of `g`.
+    pub g: f64,
+    /// Piece parameter of the crossing.
+    pub s: f64,
+    /// Index of the piece.
+    pub piece: u32,
+    /// +1: the outline crosses from the left of `e` to its right (winding along the line
+    /// increases), −1 the other way.
+    pub sign: i32,
+}
+
+/// Destination of crossings.
+pub(crate) trait CrossingSink {
+    /// Records one crossing.
+    fn push(&mut self, c: Crossing);
+}
+
+impl CrossingSink for Vec<Crossing> {
+    fn push(&mut self, c: Crossing) {
+        Vec::push(self, c);
+    }
+}
+
+/// Outcome of examining the whole figure's box against the line.
+pub(crate) enum Reach {
+    /// The needed stretch of the line misses the figure's box: winding 0 there, no crossings.
+    Miss,
+    /// The figure's box extents along the line, `(g_min, g_max)`.
+    Extent(f64, f64),
+}
+
+impl PreparedFigure {
+    /// Whether the needed stretch can touch the figure, and the figure's extent along the line.
+    #[inline]
+    pub(crate) fn reach(&self, line: &Line) -> Reach {
+        let Some(root) = self.nodes.first() else {
+            return Reach::Miss;
+        };
+        let (h_min, h_max, g_min, g_max) = line.box_extremes(root.lo, root.hi);
+        if h_max < 0.0 || h_min >= 0.0 || g_max <= line.g_a || g_min >= line.g_b {
+            return Reach::Miss;
+        }
+        Reach::Extent(g_min, g_max)
+    }
+
+    /// Winding number at `g_a` (crossings with `g <= g_a` summed) and crossings in
+    /// `(g_a, g_b)` pushed (unsorted).
+    pub(crate) fn line_query<S: Sink, C: CrossingSink>(
+        &self,
+        line: &Line,
+        out: &mut C,
+        sink: &mut S,
+    ) -> i32 {
+        let nodes: &[Node] = &self.nodes;
+        if nodes.is_empty() {
+            return 0;
+        }
+        let mut w0 = 0;
+        let mut stack = [0u32; 64];
+        let mut sp = 1usize;
+        while sp > 0 {
+            sp -= 1;
+            let node = &nodes[stack[sp] as usize];
+            sink.count(|s| s.nodes_visited += 1);
+            let (h_min, h_max, g_min, _) = line.box_extremes(node.lo, node.hi);
+            if h_max < 0.0 || h_min >= 0.0 {
+                sink.count(|s| s.nodes_culled_side += 1);
+                continue;
+            }
+            if g_min >= line.g_b {
+                sink.count(|s| s.nodes_culled_range += 1);
+                continue;
+            }
+            if node.count == 0 {
+                let me = stack[sp];
+                stack[sp] = node.index;
+                stack[sp + 1] = me + 1;
+                sp += 2;
+                if sp + 2 > stack.len() {
+                    // Never for glyph-sized trees (depth ~ log2 of the piece count); stay
+                    // correct regardless by finishing this subtree piece by piece.
+                    sp -= 2;
+                    let (a, b) = subtree_piece_range(nodes, me as usize);
+                    for i in a..b {
+                        w0 += piece_crossings(&self.pieces[i], i as u32, line, out, sink);
+                    }
+                }
+                continue;
+            }
+            let first = node.index as usize;
+            for i in first..first + node.count as usize {
+                w0 += piece_crossings(&self.pieces[i], i as u32, line, out, sink);
+            }
+        }
+        w0
+    }
+}
+
+/// The contiguous run of pieces under a node.
+fn subtree_piece_range(nodes: &[Node], i: usize) -> (usize, usize) {
+    let mut lo = usize::MAX;
+    let mut hi = 0;
+    let mut stack = vec![i];
+    while let Some(j) = stack.pop() {
+        let n = &nodes[j];
+        if n.count > 0 {
+            lo = lo.min(n.index as usize);
+            hi = hi.max((n.index + n.count) as usize);
+        } else {
+            stack.push(j + 1);
+            stack.push(n.index as usize);
+        }
+    }
+    (lo, hi)
+}
+
+/// Net winding contribution before `g_a` of one piece; crossings inside the stretch are pushed.
+#[inline(always)]
+fn piece_crossings<S: Sink, C: CrossingSink>(
+    pc: &Piece,
+    index: u32,
+    line: &Line,
+    out: &mut C,
+    sink: &mut S,
+) -> i32 {
+    sink.count(|s| s.pieces_tested += 1);
+    let h0 = line.h(pc.p[0]);
+    let h3 = line.h(pc.p[3]);
+    let c0 = h0 >= 0.0;
+    let c3 = h3 >= 0.0;
+    // Net sign when the classes of the ends differ: above -> below is +1.
+    let net = if c0 == c3 {
+        0
+    } else if c0 {
+        1
+    } else {
+        -1
+    };
+    if !pc.cubic {
+        if net == 0 {
+            sink.count(|s| s.pieces_hull_rejected += 1);
+            return 0;
+        }
+        let g0 = line.g(pc.p[0]);
+        let g3 = line.g(pc.p[3]);
+        if g0.max(g3) <= line.g_a {
+            sink.count(|s| s.pieces_range_resolved += 1);
+            return net;
+        }
+        if g0.min(g3) >= line.g_b {
+            sink.count(|s| s.pieces_range_resolved += 1);
+            return 0;
+        }
+        sink.count(|s| {
+            s.pieces_solved += 1;
+            s.roots += 1;
+        });
+        let s = h0 / (h0 - h3);
+        let g = g0 + (g3 - g0) * s;
+        return place(g, s, index, net, line, out);
+    }
+    let (_, _, g_min, g_max) = line.box_extremes(pc.lo(), pc.hi());
+    if g_max <= line.g_a {
+        sink.count(|s| s.pieces_range_resolved += 1);
+        return net;
+    }
+    if g_min >= line.g_b {
+        sink.count(|s| s.pieces_range_resolved += 1);
+        return 0;
+    }
+    let h1 = line.h(pc.p[1]);
+    let h2 = line.h(pc.p[2]);
+    if net == 0 && (h1 >= 0.0) == c0 && (h2 >= 0.0) == c0 {
+        sink.count(|s| s.pieces_hull_rejected += 1);
+        return 0;
+    }
+    sink.count(|s| s.pieces_solved += 1);
+    let f = Cubic::from_bernstein([h0, h1, h2, h3]);
+    // Cut [0, 1] where h' = 0 (Bernstein coefficients of h'/3: q0, q1, q2).
+    let (q0, q1, q2) = (h1 - h0, h2 - h1, h3 - h2);
+    let monotone = (q0 >= 0.0 && q1 >= 0.0 && q2 >= 0.0) || (q0 <= 0.0 && q1 <= 0.0 && q2 <= 0.0);
+    let mut cuts = [0.0, 1.0, 1.0, 1.0];
+    let mut vals = [h0, h3, h3, h3];
+    let mut n = 2;
+    if !monotone {
+        sink.count(|s| s.pieces_split_at_critical += 1);
+        let (r, k) = quadratic_roots(q0 - 2.0 * q1 + q2, 2.0 * (q1 - q0), q0);
+        for &s in &r[..k] {
+            if s > cuts[n - 2] && s < 1.0 {
+                cuts[n - 1] = s;
+                vals[n - 1] = f.eval(s);
+                n += 1;
+                cuts[n - 1] = 1.0;
+                vals[n - 1] = h3;
+            }
+        }
+    }
+    let mut acc = 0;
+    for k in 0..n - 1 {
+        let (fa, fb) = (vals[k], vals[k + 1]);
+        let ca = fa >= 0.0;
+        if ca == (fb >= 0.0) {
+            continue;
+        }
+        let (s, iters) = bracketed_root(&f, cuts[k], cuts[k + 1], fa, fb);
+        sink.count(|st| {
+            st.roots += 1;
+            st.solver_iterations += iters as u64;
+        });
+        let g = line.g(pc.eval(s));
+        acc += place(g, s, index, if ca { 1 } else { -1 }, line, out);
+    }
+    acc
+}
+
+/// Files one crossing: before the stretch it adds to the winding, inside it is recorded.
+#[inline(always)]
+fn place<C: CrossingSink>(g: f64, s: f64, piece: u32, sign: i32, line: &Line, out: &mut C) -> i32 {
+    if g <= line.g_a {
+        sign
+    } else {
+        if g < line.g_b {
+            out.push(Crossing { g, s, piece, sign });
+        }
+        0
+    }
+}

@@ -1,0 +1,145 @@
+//! Root finding for the fast path: a bracketed solve on an interval where the polynomial is
+//! monotone (Newton's method safeguarded by bisection, after Yuksel 2022), and the real roots
+//! of the quadratic derivative that cut a cubic into such intervals.
+
+/// Cubic in power basis, `c[0] + c[1] s + c[2] s² + c[3] s³`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Cubic(pub [f64; 4]);
+
+impl Cubic {
+    /// The power-basis form of the Bernstein cubic with coefficients `h`.
+    #[inline]
+    pub fn from_bernstein(h: [f64; 4]) -> Self {
+        Cubic([
+            h[0],
+            3.0 * (h[1] - h[0]),
+            3.0 * (h[0] - 2.0 * h[1] + h[2]),
+            h[3] - h[0] + 3.0 * (h[1] - h[2]),
+        ])
+    }
+
+    /// Value at `s`.
+    #[inline]
+    pub fn eval(&self, s: f64) -> f64 {
+        let c = &self.0;
+        ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
+    }
+
+    /// Value and derivative at `s`.
+    #[inline]
+    pub fn eval_d(&self, s: f64) -> (f64, f64) {
+        let c = &self.0;
+        let f = ((c[3] * s + c[2]) * s + c[1]) * s + c[0];
+        let d = (3.0 * c[3] * s + 2.0 * c[2]) * s + c[1];
+        (f, d)
+    }
+}
+
+/// Stop once a Newton step moves the parameter by less than this (parameters live in [0, 1], so
+/// it is relative to the piece; convergence is quadratic by then).
+const STEP_TOL: f64 = 1e-13;
+/// Bracket halvings cap the work even when Newton misbehaves.
+const MAX_ITERS: u32 = 80;
+
+/// A root of `f` in `[lo, hi]` given the classes (`f >= 0`) of its end values differ; the end
+/// values themselves are `f_lo` and `f_hi`. Returns the root and the number of iterations.
+/// The bracket is kept by class (`f >= 0` versus `f < 0`), the same predicate the crossing count
+/// uses, so the answer always lies where the class changes.
+#[inline]
+pub(crate) fn bracketed_root(
+    f: &Cubic,
+    mut lo: f64,
+    mut hi: f64,
+    f_lo: f64,
+    f_hi: f64,
+) -> (f64, u32) {
+    let lo_above = f_lo >= 0.0;
+    // Regula falsi start: exact for a straight stretch.
+    let denom = f_lo - f_hi;
+    let mut s = if denom != 0.0 {
+        lo + (hi - lo) * (f_lo / denom)
+    } else {
+        0.5 * (lo + hi)
+    };
+    if !(s > lo && s < hi) {
+        s = 0.5 * (lo + hi);
+    }
+    let mut iters = 0;
+    while iters < MAX_ITERS {
+        iters += 1;
+        let (v, dv) = f.eval_d(s);
+        if v == 0.0 {
+            return (s, iters);
+        }
+        if (v >= 0.0) == lo_above {
+            lo = s;
+        } else {
+            hi = s;
+        }
+        let mut next = s - v / dv;
+        if !(next > lo && next < hi) {
+            next = 0.5 * (lo + hi);
+            if next <= lo || next >= hi {
+                // The bracket is down to adjacent floats.
+                return (s, iters);
+            }
+        }
+        let step = (next - s).abs();
+        s = next;
+        if step <= STEP_TOL {
+            break;
+        }
+    }
+    (s, iters)
+}
+
+/// Real roots of `a s² + b s + c`, sorted, numerically stable; a leading coefficient negligible
+/// relative to the others is dropped (scale-free).
+#[inline]
+pub(crate) fn quadratic_roots(a: f64, b: f64, c: f64) -> ([f64; 2], usize) {
+    let scale = b.abs().max(c.abs());
+    if a == 0.0 || a.abs() <= 1e-15 * scale {
+        if b == 0.0 {
+            return ([0.0; 2], 0);
+        }
+        return ([-c / b, 0.0], 1);
+    }
+    let disc = b * b - 4.0 * a * c;
+    if disc < 0.0 {
+        return ([0.0; 2], 0);
+    }
+    let sq = disc.sqrt();
+    let q = -0.5 * (b + if b >= 0.0 { sq } else { -sq });
+    if q == 0.0 {
+        return ([0.0, 0.0], 1);
+    }
+    let (r0, r1) = (q / a, c / q);
+    if r0 <= r1 {
+        ([r0, r1], 2)
+    } else {
+        ([r1, r0], 2)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn bracketed_root_finds_simple_root() {
+        // (s - 0.3)(s + 2)(s + 3) on [0, 1]
+        let f = Cubic([-1.8, 4.5, 4.7, 1.0]);
+        let (r, it) = bracketed_root(&f, 0.0, 1.0, f.eval(0.0), f.eval(1.0));
+        assert!((r - 0.3).abs() < 1e-15, "{r}");
+        assert!(it < 10);
+    }
+
+    #[test]
+    fn bracketed_root_near_double_root() {
+        // (s - 0.5)² - 1e-12: roots 0.5 ± 1e-6, nearly a double root; bracket the upper one.
+        let c = Cubic([0.25 - 1e-12, -1.0, 1.0, 0.0]);
+        let (r, _) = bracketed_root(&c, 0.5, 1.0, c.eval(0.5), c.eval(1.0));
+        // Conditioning: |f'| = 2e-6 at the root and the evaluation error is ~1e-16.
+        assert!((r - (0.5 + 1e-6)).abs() < 1e-9, "{r}");
+    }
+}

@@ -1,0 +1,82 @@
+//! Counters of the fast path, filled only by the instrumented entry points
+//! ([`crate::PrismInstance::intersect_all_with_stats`]); the normal entry points use a no-op sink
+//! that compiles away.
+
+/// What the fast path did, summed over the queries it was passed to.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct FastStats {
+    /// Ray queries.
+    pub rays: u64,
+    /// Rays rejected before touching the figure (slab, figure box, or the projected ray misses
+    /// the figure's box).
+    pub rays_rejected_early: u64,
+    /// Rays whose projection is a single point (parallel to the extrusion): point-in-figure.
+    pub rays_point_projection: u64,
+    /// BVH nodes visited.
+    pub nodes_visited: u64,
+    /// Visited nodes whose box lies on one side of the projected line.
+    pub nodes_culled_side: u64,
+    /// Visited nodes whose box lies entirely past the needed part of the line.
+    pub nodes_culled_range: u64,
+    /// Monotone pieces examined in leaves.
+    pub pieces_tested: u64,
+    /// Pieces rejected because the end points and (cubics) the Bernstein control values all lie
+    /// on one side of the line: the convex-hull rejection.
+    pub pieces_hull_rejected: u64,
+    /// Pieces whose crossing lies outside the needed part of the line: counted by sign only or
+    /// skipped, without solving.
+    pub pieces_range_resolved: u64,
+    /// Pieces that needed a root solve.
+    pub pieces_solved: u64,
+    /// Of those, cubic pieces whose distance polynomial was not monotone (split at its critical
+    /// point first).
+    pub pieces_split_at_critical: u64,
+    /// Roots computed.
+    pub roots: u64,
+    /// Newton / bisection iterations over all roots.
+    pub solver_iterations: u64,
+}
+
+impl FastStats {
+    /// Adds another set of counters.
+    pub fn add(&mut self, o: &FastStats) {
+        self.rays += o.rays;
+        self.rays_rejected_early += o.rays_rejected_early;
+        self.rays_point_projection += o.rays_point_projection;
+        self.nodes_visited += o.nodes_visited;
+        self.nodes_culled_side += o.nodes_culled_side;
+        self.nodes_culled_range += o.nodes_culled_range;
+        self.pieces_tested += o.pieces_tested;
+        self.pieces_hull_rejected += o.pieces_hull_rejected;
+        self.pieces_range_resolved += o.pieces_range_resolved;
+        self.pieces_solved += o.pieces_solved;
+        self.pieces_split_at_critical += o.pieces_split_at_critical;
+        self.roots += o.roots;
+        self.solver_iterations += o.solver_iterations;
+    }
+
+    /// Fraction of examined pieces rejected without any root solve (hull test or range).
+    pub fn piece_rejection_rate(&self) -> f64 {
+        if self.pieces_tested == 0 {
+            0.0
+        } else {
+            (self.pieces_hull_rejected + self.pieces_range_resolved) as f64
+                / self.pieces_tested as f64
+        }
+    }
+}
+
+/// Where the fast path reports what it did. `()` ignores everything (the hot path).
+pub(crate) trait Sink {
+    #[inline(always)]
+    fn count(&mut self, _f: impl FnOnce(&mut FastStats)) {}
+}
+
+impl Sink for () {}
+
+impl Sink for FastStats {
+    #[inline(always)]
+    fn count(&mut self, f: impl FnOnce(&mut FastStats)) {
+        f(self)
+    }
+}
