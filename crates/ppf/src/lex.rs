@@ -381,6 +381,31 @@ pub(crate) fn parse_real(text: &str) -> Result<f64, ParseErrorKind> {
 }
 
 /// Parses a non-negative C-`%d`-style count.
+#[inline]
+pub(crate) fn parse_count(text: &str) -> Option<Result<u32, ParseErrorKind>> {
+    let t = text.strip_prefix('+').unwrap_or(text);
+    if t.is_empty() {
+        return None;
+    }
+    if let Some(rest) = t.strip_prefix('-') {
+        if !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()) {
+            return Some(Err(ParseErrorKind::BadCount(format!(
+                "'{text}' (counts cannot be negative)"
+            ))));
+        }
+        return None;
+    }
+    if !t.bytes().all(|b| b.is_ascii_digit()) {
+        return None;
+    }
+    match t.parse::<u64>() {
+        Ok(v) if v <= i32::MAX as u64 => Some(Ok(v as u32)),
+        _ => Some(Err(ParseErrorKind::BadCount(format!(
+            "'{text}' (larger than the largest count the original accepts, 2147483647)"
+        )))),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -412,30 +437,5 @@ mod tests {
         for s in ["", ".", "-", "e5", "1e", "1.2.3", "0x10", "1,5"] {
             assert!(parse_real(s).is_err(), "{s}");
         }
-    }
-}
-
-#[inline]
-pub(crate) fn parse_count(text: &str) -> Option<Result<u32, ParseErrorKind>> {
-    let t = text.strip_prefix('+').unwrap_or(text);
-    if t.is_empty() {
-        return None;
-    }
-    if let Some(rest) = t.strip_prefix('-') {
-        if !rest.is_empty() && rest.bytes().all(|b| b.is_ascii_digit()) {
-            return Some(Err(ParseErrorKind::BadCount(format!(
-                "'{text}' (counts cannot be negative)"
-            ))));
-        }
-        return None;
-    }
-    if !t.bytes().all(|b| b.is_ascii_digit()) {
-        return None;
-    }
-    match t.parse::<u64>() {
-        Ok(v) if v <= i32::MAX as u64 => Some(Ok(v as u32)),
-        _ => Some(Err(ParseErrorKind::BadCount(format!(
-            "'{text}' (larger than the largest count the original accepts, 2147483647)"
-        )))),
     }
 }

@@ -215,8 +215,7 @@ impl<'a, S: Spans> FontReader<'a, S> {
     }
 
     fn run_inner(&mut self) -> Result<Font, Box<ParseError>> {
-        loop {
-            let Some(t) = self.lx.peek() else { break };
+        while let Some(t) = self.lx.peek() {
             if !t.text.starts_with('/') {
                 return Err(
                     self.expected(if self.font.glyphs.is_empty() && !self.info_seen {

@@ -16,10 +16,8 @@ pub(super) fn flatten(contour: &Contour) -> Polyline {
     let tolerance = (size * 1e-4).max(1e-12);
     let mut pts: Polyline = Vec::new();
     kurbo::flatten(contour.to_bez_path(), tolerance, |el| match el {
-        kurbo::PathEl::MoveTo(p) | kurbo::PathEl::LineTo(p) => {
-            if pts.last() != Some(&p) {
-                pts.push(p);
-            }
+        kurbo::PathEl::MoveTo(p) | kurbo::PathEl::LineTo(p) if pts.last() != Some(&p) => {
+            pts.push(p);
         }
         _ => {}
     });
