@@ -18,8 +18,8 @@ pub(crate) struct Cursor<'a> {
     line: u32,
     line_start: usize,
     file: Arc<Path>,
-    /// Where the last number read started.
-    last_token: Option<Location>,
+    /// Where the last number read started (a cheap position; converted on demand).
+    last_token: Option<SavedPos>,
 }
 
 /// C `isspace` for the characters that matter here (ASCII only: the original reads bytes).
@@ -154,7 +154,7 @@ impl<'a> Cursor<'a> {
                 &rest[..len]
             )));
         }
-        self.last_token = Some(self.loc());
+        self.last_token = Some(self.clone_pos());
         for _ in 0..len {
             self.bump();
         }
@@ -164,7 +164,15 @@ impl<'a> Cursor<'a> {
     /// Reads a number and returns it with the location of its first character.
     pub fn number_loc(&mut self, what: &str) -> Res<(f64, Location)> {
         let v = self.number(what)?;
-        Ok((v, self.last_token.clone().unwrap_or_else(|| self.loc())))
+        Ok((v, self.last_token_loc()))
+    }
+
+    /// Location of the last number read (the current position if none was).
+    fn last_token_loc(&self) -> Location {
+        match self.last_token {
+            Some(p) => self.loc_of(p),
+            None => self.loc(),
+        }
     }
 
     /// Reads three numbers; the message names them as a group: "expected 3 numbers for Eye".
@@ -191,7 +199,7 @@ impl<'a> Cursor<'a> {
     /// Reads an integer (see [`Cursor::integer`]) with the location of its first character.
     pub fn integer_loc(&mut self, what: &str) -> Res<(i64, Location)> {
         let v = self.integer(what)?;
-        Ok((v, self.last_token.clone().unwrap_or_else(|| self.loc())))
+        Ok((v, self.last_token_loc()))
     }
 
     /// Reads a `%s` word: skips white space (newlines included), then takes non-white-space.

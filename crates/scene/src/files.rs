@@ -9,6 +9,14 @@ use crate::model::Location;
 /// one character, which is what the 1990s files and the original's byte codes mean) and the
 /// second value says so, for a warning.
 pub(crate) fn read_text(path: &Path) -> std::io::Result<(String, bool)> {
+    // Only regular files: a scene naming /dev/zero or a FIFO must not hang or exhaust memory.
+    let meta = std::fs::metadata(path)?;
+    if !meta.is_file() {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            "not a regular file",
+        ));
+    }
     let bytes = std::fs::read(path)?;
     match String::from_utf8(bytes) {
         Ok(s) => Ok((s, false)),

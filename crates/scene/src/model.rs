@@ -199,12 +199,12 @@ impl Transform {
         ],
     };
 
-    /// `self · other`: apply `other` first, then `self`.
-    pub fn then_after(&self, other: &Transform) -> Transform {
+    /// `self · first`: the transform that applies `first`, then `self`.
+    pub fn after(&self, first: &Transform) -> Transform {
         let mut rows = [[0.0; 4]; 4];
         for (i, row) in rows.iter_mut().enumerate() {
             for (j, cell) in row.iter_mut().enumerate() {
-                *cell = (0..4).map(|k| self.rows[i][k] * other.rows[k][j]).sum();
+                *cell = (0..4).map(|k| self.rows[i][k] * first.rows[k][j]).sum();
             }
         }
         Transform { rows }
@@ -248,11 +248,13 @@ pub struct Object {
     /// The geometry.
     pub kind: ObjectKind,
     /// 1-based surface id. `0` only where the format allows it: triangles (each triangle then
-    /// names three surfaces of its own, [`Triangle::surfaces`]) and CSG/list nodes (no surface of
-    /// their own: children keep theirs).
+    /// names three surfaces of its own, [`Triangle::surfaces`]) and CSG/list nodes. On a CSG
+    /// node the original uses a non-zero surface for every hit on the node (overriding the
+    /// children's) and 0 as "children keep theirs".
     pub surface: u32,
-    /// Refraction index of the object's inside (≥ 1 for primitives). For CSG/list nodes the
-    /// original reads a value below 1 as "none given"; the model keeps the number.
+    /// Refraction index of the object's inside (> 0; below 1 draws a warning for primitives).
+    /// For CSG/list nodes the original reads a value below 1 as "none: children keep theirs";
+    /// the model keeps the number.
     pub refraction: f64,
     /// Object-to-world transform composed from all `65` records that name this object; `None`
     /// when there were none (or all were the all-zero "null" matrix, which the original ignores).
@@ -291,8 +293,9 @@ pub enum ObjectKind {
         base_radius: f64,
         /// Apex centre, world units.
         apex: DVec3,
-        /// Apex radius (equal to the base radius for a cylinder; the original refuses an apex
-        /// radius larger than the base radius).
+        /// Apex radius, world units (equal to the base radius for a cylinder). Either radius
+        /// may be 0 (a pointed cone), not both; the apex radius may exceed the base radius
+        /// (the original refuses that; we accept it with a warning).
         apex_radius: f64,
     },
     /// Type 5: planar polygons.
@@ -327,9 +330,10 @@ pub enum CsgOp {
 
 /// Bicubic patches of one `3` record (file or inline data).
 ///
-/// The format (SFF.txt §2, and the original's reader) describes each patch by **12** vertex
-/// indices: the boundary control points of a 4x4 Bézier net (the 4 interior points are derived
-/// by the ray tracer). The ordering of the 12 is the original's; see the README.
+/// The format (SFF.txt §2, and the original's reader, which reads exactly 12 indices per patch
+/// line) describes each patch by **12** vertex indices, not 16: the boundary of a bicubic patch's
+/// 4x4 control net. The indices are kept in file order; which net position each one is, and how
+/// the 4 interior points follow, is the renderer's decision (see the README).
 #[derive(Clone, Debug, PartialEq)]
 pub struct PatchSet {
     /// Added to the scaled vertices, world units.
@@ -620,7 +624,7 @@ pub enum TextureKind {
         turbulence: f64,
         /// Mode as written (the original maps once when > 0, else tiles).
         mode: f64,
-        /// Axis used for u: 0 = x, 1 = y, 2 = z.
+        /// Axis used for u: 0 = x, 1 = y, 2 = z (values outside 0..=2 are refused).
         u_axis: u8,
         /// Axis used for v (different from `u_axis`).
         v_axis: u8,

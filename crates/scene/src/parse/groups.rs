@@ -232,7 +232,7 @@ impl Arena {
         let o = &mut self.node_mut(node).object;
         o.transform = Some(match o.transform {
             None => t,
-            Some(old) => t.then_after(&old),
+            Some(old) => t.after(&old),
         });
     }
 
