@@ -250,7 +250,7 @@ pub(crate) fn triangles(
                         "a surface id for triangle vertex {} (the object's surface is 0)",
                         k + 1
                     ))?;
-                    *slot = p.check_surface(c, &s_at, id, false)?;
+                    *slot = p.check_surface(&s_at, id, false)?;
                 }
                 Some(s)
             } else {

@@ -60,17 +60,10 @@ impl Parser {
     }
 
     /// Checks a 1-based surface id (`allow_zero` where 0 has a meaning).
-    pub fn check_surface(
-        &self,
-        cur: &Cursor<'_>,
-        at: &Location,
-        id: i64,
-        allow_zero: bool,
-    ) -> Res<u32> {
+    pub fn check_surface(&self, at: &Location, id: i64, allow_zero: bool) -> Res<u32> {
         if (allow_zero && id == 0) || (id >= 1 && id as usize <= self.surfaces) {
             return Ok(id as u32);
         }
-        let _ = cur;
         let n = self.surfaces;
         let plural = if n == 1 { "" } else { "s" };
         Err(Error::Syntax {

@@ -46,7 +46,7 @@ fn surface_and_refraction(
     allow_zero_surface: bool,
 ) -> Res<(u32, f64)> {
     let (id, id_loc) = cur.integer_loc("a surface id")?;
-    let surface = p.check_surface(cur, &id_loc, id, allow_zero_surface)?;
+    let surface = p.check_surface(&id_loc, id, allow_zero_surface)?;
     let (refraction, r_loc) = cur.number_loc("a number for the refraction index")?;
     if refraction <= 0.0 {
         return Err(Error::Syntax {
@@ -235,7 +235,7 @@ fn group_code(cur: &mut Cursor<'_>, what: &str, max: i64) -> Res<i64> {
 /// Surface id and refraction of a CSG node or list: surface 0 means "none of its own".
 fn group_header(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<(u32, f64)> {
     let (id, at) = cur.integer_loc("a surface id (0 = none)")?;
-    let surface = p.check_surface(cur, &at, id, true)?;
+    let surface = p.check_surface(&at, id, true)?;
     let refraction = cur.number("a number for the refraction index")?;
     Ok((surface, refraction))
 }

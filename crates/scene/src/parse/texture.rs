@@ -175,7 +175,7 @@ fn params(p: &mut Parser, cur: &mut Cursor<'_>, ty: u32, name: &str) -> Res<Text
 
 fn surface(p: &mut Parser, cur: &mut Cursor<'_>, name: &str) -> Res<u32> {
     let (id, at) = cur.integer_loc(&format!("a surface id for the {name} texture"))?;
-    p.check_surface(cur, &at, id, false)
+    p.check_surface(&at, id, false)
 }
 
 fn octaves(cur: &mut Cursor<'_>, name: &str) -> Res<u32> {
