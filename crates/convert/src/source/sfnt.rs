@@ -1,0 +1,286 @@
+//! TrueType and OpenType (CFF, CFF2) fonts and collections, through ttf-parser; layout tables
+//! (GPOS, kern) and named instances through read-fonts (skrifa's parser).
+
+use skrifa::raw::{FontRef, TableProvider};
+use ttf_parser::{Face, GlyphId, OutlineBuilder, Tag};
+
+use super::{RawKerning, Source, SourceInfo};
+use crate::options::VariationSetting;
+use crate::outline::OutlineCollector;
+use crate::Error;
+
+/// An opened SFNT font, possibly at a variation location.
+pub(crate) struct SfntSource<'a> {
+    face: Face<'a>,
+    raw: Option<FontRef<'a>>,
+    info: SourceInfo,
+}
+
+const FORMAT: &str = "SFNT";
+
+fn malformed(detail: impl Into<String>) -> Error {
+    Error::Malformed {
+        format: FORMAT,
+        detail: detail.into(),
+    }
+}
+
+/// The best string for a name id: a Unicode record in English if there is one, else any
+/// decodable record.
+fn name_string(face: &Face<'_>, id: u16) -> Option<String> {
+    let mut fallback = None;
+    for n in face.names() {
+        if n.name_id != id {
+            continue;
+        }
+        let s = n.to_string().or_else(|| {
+            // Macintosh Roman records: keep ASCII, which is what family names use.
+            (n.platform_id == ttf_parser::PlatformId::Macintosh && n.name.is_ascii())
+                .then(|| String::from_utf8_lossy(n.name).into_owned())
+        });
+        let Some(s) = s.filter(|s| !s.trim().is_empty()) else {
+            continue;
+        };
+        if n.language_id == 0x409 || n.language_id == 0 {
+            return Some(s);
+        }
+        fallback.get_or_insert(s);
+    }
+    fallback
+}
+
+impl<'a> SfntSource<'a> {
+    pub(crate) fn open(
+        bytes: &'a [u8],
+        index: u32,
+        variations: &[VariationSetting],
+        instance: Option<&str>,
+    ) -> Result<Self, Error> {
+        let count = ttf_parser::fonts_in_collection(bytes).unwrap_or(1);
+        if index >= count {
+            return Err(Error::IndexOutOfRange { index, count });
+        }
+        let mut face = Face::parse(bytes, index).map_err(|e| malformed(e.to_string()))?;
+        let raw = FontRef::from_index(bytes, index).ok();
+        let tables = face.tables();
+        let format = if tables.glyf.is_some() {
+            "TrueType (glyf)"
+        } else if tables.cff.is_some() {
+            "OpenType CFF"
+        } else if tables.cff2.is_some() {
+            "OpenType CFF2"
+        } else {
+            return Err(malformed(
+                "no outline table (glyf, CFF or CFF2): bitmap-only and SVG-only fonts cannot be converted",
+            ));
+        };
+        let upem = face.units_per_em();
+        if upem == 0 {
+            return Err(malformed("units per em is 0"));
+        }
+        let names_from = if tables.post.and_then(|p| p.names().next()).is_some() {
+            "post table"
+        } else if tables.cff.is_some() {
+            "CFF charset"
+        } else {
+            "none in the font"
+        };
+        let mut style = name_string(&face, 17).or_else(|| name_string(&face, 2));
+        let mut location = Vec::new();
+        if let Some(which) = instance {
+            let (coords, name) = named_instance(&face, raw.as_ref(), which)?;
+            for (tag, value) in coords {
+                face.set_variation(tag, value);
+                location.push(format!("{tag}={value}"));
+            }
+            style = Some(name);
+        }
+        for v in variations {
+            let tag = Tag::from_bytes_lossy(v.axis.as_bytes());
+            let axis = face
+                .variation_axes()
+                .into_iter()
+                .find(|a| a.tag == tag)
+                .ok_or_else(|| {
+                    let have: Vec<String> = face
+                        .variation_axes()
+                        .into_iter()
+                        .map(|a| format!("{} {}..{}", a.tag, a.min_value, a.max_value))
+                        .collect();
+                    Error::Variation(if have.is_empty() {
+                        format!("the font is not variable (no axis '{}')", v.axis)
+                    } else {
+                        format!("no axis '{}'; the font has {}", v.axis, have.join(", "))
+                    })
+                })?;
+            if !(axis.min_value..=axis.max_value).contains(&v.value) {
+                return Err(Error::Variation(format!(
+                    "{}={} is outside the axis range {}..{}",
+                    v.axis, v.value, axis.min_value, axis.max_value
+                )));
+            }
+            face.set_variation(tag, v.value);
+            location.push(format!("{}={}", v.axis, v.value));
+        }
+        let info = SourceInfo {
+            format: format.into(),
+            family: name_string(&face, 16).or_else(|| name_string(&face, 1)),
+            style,
+            version: name_string(&face, 5),
+            units_per_em: f64::from(upem),
+            ascender: Some(f64::from(face.ascender())),
+            descender: Some(f64::from(face.descender())),
+            line_gap: Some(f64::from(face.line_gap())),
+            names_from,
+            instance: (!location.is_empty()).then(|| location.join(" ")),
+        };
+        Ok(SfntSource { face, raw, info })
+    }
+}
+
+/// Finds a named instance by its subfamily name (case-insensitive) or its 0-based index.
+fn named_instance(
+    face: &Face<'_>,
+    raw: Option<&FontRef<'_>>,
+    which: &str,
+) -> Result<(Vec<(Tag, f32)>, String), Error> {
+    let fvar = raw
+        .and_then(|r| r.fvar().ok())
+        .ok_or_else(|| Error::Variation("the font is not variable (no fvar table)".into()))?;
+    let axes = fvar
+        .axes()
+        .map_err(|e| Error::Variation(format!("bad fvar axes: {e}")))?;
+    let instances = fvar
+        .instances()
+        .map_err(|e| Error::Variation(format!("bad fvar instances: {e}")))?;
+    let mut names = Vec::new();
+    for (i, inst) in instances.iter().enumerate() {
+        let Ok(inst) = inst else { continue };
+        let name = name_string(face, inst.subfamily_name_id.to_u16())
+            .unwrap_or_else(|| format!("instance {i}"));
+        if name.eq_ignore_ascii_case(which) || which.parse::<usize>() == Ok(i) {
+            let coords = axes
+                .iter()
+                .zip(inst.coordinates)
+                .map(|(a, c)| {
+                    let tag = Tag::from_bytes(&a.axis_tag().into_bytes());
+                    (tag, c.get().to_f32())
+                })
+                .collect();
+            return Ok((coords, name));
+        }
+        names.push(format!("{i}: {name}"));
+    }
+    Err(Error::Variation(format!(
+        "no named instance '{which}'; the font has [{}]",
+        names.join(", ")
+    )))
+}
+
+/// Adapts ttf-parser's callbacks (f32, exact font-unit values) to the collector (f64).
+struct Adapter<'c>(&'c mut OutlineCollector);
+
+impl OutlineBuilder for Adapter<'_> {
+    fn move_to(&mut self, x: f32, y: f32) {
+        self.0.move_to(x.into(), y.into());
+    }
+    fn line_to(&mut self, x: f32, y: f32) {
+        self.0.line_to(x.into(), y.into());
+    }
+    fn quad_to(&mut self, x1: f32, y1: f32, x: f32, y: f32) {
+        self.0.quad_to(x1.into(), y1.into(), x.into(), y.into());
+    }
+    fn curve_to(&mut self, x1: f32, y1: f32, x2: f32, y2: f32, x: f32, y: f32) {
+        self.0.curve_to(
+            x1.into(),
+            y1.into(),
+            x2.into(),
+            y2.into(),
+            x.into(),
+            y.into(),
+        );
+    }
+    fn close(&mut self) {
+        self.0.close();
+    }
+}
+
+fn gid16(gid: u32) -> GlyphId {
+    GlyphId(u16::try_from(gid).unwrap_or(u16::MAX))
+}
+
+impl Source for SfntSource<'_> {
+    fn info(&self) -> &SourceInfo {
+        &self.info
+    }
+
+    fn glyph_count(&self) -> u32 {
+        u32::from(self.face.number_of_glyphs())
+    }
+
+    fn glyph_name(&self, gid: u32) -> Option<&str> {
+        self.face.glyph_name(gid16(gid))
+    }
+
+    fn unicode_map(&self) -> Vec<(u32, u32)> {
+        let mut out = Vec::new();
+        let Some(cmap) = self.face.tables().cmap else {
+            return out;
+        };
+        for sub in cmap.subtables {
+            if !sub.is_unicode() {
+                continue;
+            }
+            sub.codepoints(|cp| {
+                if let Some(g) = sub.glyph_index(cp) {
+                    if g.0 != 0 && char::from_u32(cp).is_some() {
+                        out.push((cp, u32::from(g.0)));
+                    }
+                }
+            });
+        }
+        out.sort_unstable();
+        out.dedup_by_key(|&mut (cp, _)| cp);
+        out
+    }
+
+    fn advance(&self, gid: u32) -> Option<f64> {
+        self.face.glyph_hor_advance(gid16(gid)).map(f64::from)
+    }
+
+    fn outline(&self, gid: u32, sink: &mut OutlineCollector) -> Result<(), String> {
+        let found = self.face.outline_glyph(gid16(gid), &mut Adapter(sink));
+        // ttf-parser answers None both for an empty glyph (a space) and for an error; an
+        // error is only an error if something was drawn before it.
+        if found.is_none() && !sink.is_empty() {
+            return Err("the outline data is malformed".into());
+        }
+        Ok(())
+    }
+
+    fn kerning(&self, wanted: &[bool]) -> RawKerning {
+        match &self.raw {
+            Some(raw) => crate::kerning::sfnt_kerning(raw, wanted, self.face.is_variable()),
+            None => RawKerning::default(),
+        }
+    }
+
+    fn builtin_encoding(&self) -> Option<Vec<(u32, u32)>> {
+        // A symbol font's (3,0) cmap maps 0xF020..0xF0FF (or 0x20..0xFF): its byte encoding.
+        let cmap = self.face.tables().cmap?;
+        let sub = cmap
+            .subtables
+            .into_iter()
+            .find(|s| s.platform_id == ttf_parser::PlatformId::Windows && s.encoding_id == 0)?;
+        let mut out = Vec::new();
+        for code in 0u32..256 {
+            let g = sub
+                .glyph_index(0xF000 + code)
+                .or_else(|| sub.glyph_index(code));
+            if let Some(g) = g.filter(|g| g.0 != 0) {
+                out.push((code, u32::from(g.0)));
+            }
+        }
+        Some(out)
+    }
+}
