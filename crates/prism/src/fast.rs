@@ -7,12 +7,11 @@
 //! `t = g / (m |e|²)`, never by dividing by one small component.
 
 use arrayvec::ArrayVec;
-use glam::DVec3;
 use kurbo::{Point, Vec2};
 
-use crate::figure::query::{Crossing, CrossingSink, Line, Reach};
+use crate::figure::query::{Crossing, CrossingSink, Line, Reach, Shrink};
 use crate::stats::Sink;
-use crate::{Hit, HitPart, PreparedFigure};
+use crate::{Hit, HitPart, PreparedFigure, Ray};
 
 /// Crossings on the stack for the common case, spilling to the heap for huge glyphs.
 #[derive(Default)]
@@ -63,18 +62,20 @@ fn sort_by_g(xs: &mut [Crossing]) {
     }
 }
 
-/// Calls `emit` for every surface crossing of the local ray `o + t d` in `(t_min, t_max)`, in
-/// increasing `t`, until `emit` returns false.
+/// Calls `emit` for every surface crossing of the local ray in `(t_min, t_max)`, in
+/// increasing `t`, until `emit` returns false. With `nearest`, only the first crossing is
+/// wanted: the query then drops crossings past the first one it has found (falling back to a
+/// full query in the rare case where the first crossings cancel, e.g. duplicate contours).
 #[inline]
 pub(crate) fn intersect_local<S: Sink>(
     fig: &PreparedFigure,
-    o: DVec3,
-    d: DVec3,
-    t_min: f64,
-    t_max: f64,
+    local: &Ray,
+    (t_min, t_max): (f64, f64),
+    nearest: bool,
     sink: &mut S,
     mut emit: impl FnMut(Hit) -> bool,
 ) {
+    let (o, d) = (local.origin, local.dir);
     sink.count(|s| s.rays += 1);
     // Step 1: the cap planes w = 0 and w = 1.
     let (t_lo, t_hi, lo_part, hi_part) = if d.z != 0.0 {
@@ -133,11 +134,12 @@ pub(crate) fn intersect_local<S: Sink>(
     // Steps 2–3: the projected line, its needed stretch (a, b) in units of g.
     let e = Vec2::new(d.x / m, d.y / m);
     let k = m * e.dot(e); // t = g / k
-    let mut line = Line {
+    let line = Line {
         o: o2,
         e,
         g_a: a * k,
         g_b: b * k,
+        shrink: Shrink::Off,
     };
     let (g_min, g_max) = match fig.reach(&line) {
         Reach::Miss => {
@@ -149,29 +151,7 @@ pub(crate) fn intersect_local<S: Sink>(
     // The winding at g_a needs every crossing on one side of it: take the shorter side.
     let forward = line.g_a - g_min <= g_max - line.g_b;
     let mut buf = CrossBuf::default();
-    let mut w = if forward {
-        fig.line_query(&line, &mut buf, sink)
-    } else {
-        line = Line {
-            o: o2,
-            e: -e,
-            g_a: -line.g_b,
-            g_b: -line.g_a,
-        };
-        let w_b = fig.line_query(&line, &mut buf, sink);
-        let xs = buf.as_mut_slice();
-        let mut w = w_b;
-        for c in xs.iter_mut() {
-            w += c.sign;
-            c.sign = -c.sign;
-            c.g = -c.g;
-        }
-        w
-    };
-    // Step 4: sort by distance.
-    let xs = buf.as_mut_slice();
-    sort_by_g(xs);
-    // Step 5: walk.
+    let mut w = collect(fig, &line, forward, nearest, &mut buf, sink);
     let fill = fig.fill_rule();
     let mut inside = fill.is_inside(w);
     if inside
@@ -184,32 +164,27 @@ pub(crate) fn intersect_local<S: Sink>(
     {
         return;
     }
+    if nearest && !buf.as_mut_slice().is_empty() {
+        // Only the first group of crossings is complete: it must flip the state, or we redo.
+        let xs = buf.as_mut_slice();
+        sort_by_g(xs);
+        if let Some(hit) = group_flip(fig, xs, 0, &mut w, &mut inside, k).1 {
+            emit(hit);
+            return;
+        }
+        buf = CrossBuf::default();
+        w = collect(fig, &line, forward, false, &mut buf, sink);
+        inside = fill.is_inside(w);
+    }
+    // Step 4: sort by distance.
+    let xs = buf.as_mut_slice();
+    sort_by_g(xs);
+    // Step 5: walk.
     let mut i = 0;
     while i < xs.len() {
-        let g = xs[i].g;
-        let mut state = inside;
-        let mut flip = &xs[i];
-        while i < xs.len() && xs[i].g == g {
-            w += xs[i].sign;
-            let now = fill.is_inside(w);
-            if now != state {
-                state = now;
-                flip = &xs[i];
-            }
-            i += 1;
-        }
-        if state != inside {
-            inside = state;
-            let pc = &fig.pieces[flip.piece as usize];
-            let hit = Hit {
-                t: g / k,
-                entering: inside,
-                part: HitPart::Side {
-                    contour: pc.contour,
-                    element: pc.element,
-                    param: pc.element_param(flip.s),
-                },
-            };
+        let (next, hit) = group_flip(fig, xs, i, &mut w, &mut inside, k);
+        i = next;
+        if let Some(hit) = hit {
             if !emit(hit) {
                 return;
             }
@@ -222,4 +197,78 @@ pub(crate) fn intersect_local<S: Sink>(
             part: hi_part,
         });
     }
+}
+
+/// Runs the line query (forward, or on the reversed line) and returns the winding just after
+/// `g_a`, with the crossings in the stretch in `buf` expressed along the forward line.
+#[inline]
+fn collect<S: Sink>(
+    fig: &PreparedFigure,
+    line: &Line,
+    forward: bool,
+    nearest: bool,
+    buf: &mut CrossBuf,
+    sink: &mut S,
+) -> i32 {
+    if forward {
+        let mut l = *line;
+        l.shrink = if nearest { Shrink::Lower } else { Shrink::Off };
+        fig.line_query(&mut l, buf, sink)
+    } else {
+        let mut l = Line {
+            o: line.o,
+            e: -line.e,
+            g_a: -line.g_b,
+            g_b: -line.g_a,
+            shrink: if nearest { Shrink::Raise } else { Shrink::Off },
+        };
+        let mut w = fig.line_query(&mut l, buf, sink);
+        for c in buf.as_mut_slice().iter_mut() {
+            w += c.sign;
+            c.sign = -c.sign;
+            c.g = -c.g;
+        }
+        w
+    }
+}
+
+/// Applies the group of equal-position crossings starting at `i`; returns the index after it
+/// and the hit if the inside state flipped.
+#[inline]
+fn group_flip(
+    fig: &PreparedFigure,
+    xs: &[Crossing],
+    mut i: usize,
+    w: &mut i32,
+    inside: &mut bool,
+    k: f64,
+) -> (usize, Option<Hit>) {
+    let fill = fig.fill_rule();
+    let g = xs[i].g;
+    let mut state = *inside;
+    let mut flip = &xs[i];
+    while i < xs.len() && xs[i].g == g {
+        *w += xs[i].sign;
+        let now = fill.is_inside(*w);
+        if now != state {
+            state = now;
+            flip = &xs[i];
+        }
+        i += 1;
+    }
+    if state == *inside {
+        return (i, None);
+    }
+    *inside = state;
+    let pc = &fig.pieces[flip.piece as usize];
+    let hit = Hit {
+        t: g / k,
+        entering: state,
+        part: HitPart::Side {
+            contour: pc.contour,
+            element: pc.element,
+            param: pc.element_param(flip.s),
+        },
+    };
+    (i, Some(hit))
 }

@@ -75,7 +75,7 @@ impl PrismInstance {
     pub fn intersect(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit> {
         let l = self.frame.ray(ray);
         let mut first = None;
-        crate::fast::intersect_local(&self.figure, l.origin, l.dir, t_min, t_max, &mut (), |h| {
+        crate::fast::intersect_local(&self.figure, &l, (t_min, t_max), true, &mut (), |h| {
             first = Some(h);
             false
         });
@@ -86,10 +86,27 @@ impl PrismInstance {
     /// alternate enter/leave.
     pub fn intersect_all(&self, ray: &Ray, t_min: f64, t_max: f64, out: &mut Vec<Hit>) {
         let l = self.frame.ray(ray);
-        crate::fast::intersect_local(&self.figure, l.origin, l.dir, t_min, t_max, &mut (), |h| {
+        crate::fast::intersect_local(&self.figure, &l, (t_min, t_max), false, &mut (), |h| {
             out.push(h);
             true
         });
+    }
+
+    /// [`PrismInstance::intersect`], also counting what the fast path did into `stats`.
+    pub fn intersect_with_stats(
+        &self,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+        stats: &mut crate::FastStats,
+    ) -> Option<Hit> {
+        let l = self.frame.ray(ray);
+        let mut first = None;
+        crate::fast::intersect_local(&self.figure, &l, (t_min, t_max), true, stats, |h| {
+            first = Some(h);
+            false
+        });
+        first
     }
 
     /// [`PrismInstance::intersect_all`], also counting what the fast path did into `stats`
@@ -103,7 +120,7 @@ impl PrismInstance {
         stats: &mut crate::FastStats,
     ) {
         let l = self.frame.ray(ray);
-        crate::fast::intersect_local(&self.figure, l.origin, l.dir, t_min, t_max, stats, |h| {
+        crate::fast::intersect_local(&self.figure, &l, (t_min, t_max), false, stats, |h| {
             out.push(h);
             true
         });

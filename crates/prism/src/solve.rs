@@ -35,9 +35,11 @@ impl Cubic {
     }
 }
 
-/// Stop once a Newton step moves the parameter by less than this (parameters live in [0, 1], so
-/// it is relative to the piece; convergence is quadratic by then).
-const STEP_TOL: f64 = 1e-13;
+/// Stop right after a Newton step that moved the parameter by less than this. Parameters live in
+/// [0, 1] (relative to the piece). Newton's error after a step is about `|f''/2f'|·step²`, so
+/// after a step below 1e-9 the remaining error is ~1e-18 times a factor that only becomes large
+/// for nearly tangent crossings (whose ray distance is ill-conditioned anyway).
+const STEP_TOL: f64 = 1e-9;
 /// Bracket halvings cap the work even when Newton misbehaves.
 const MAX_ITERS: u32 = 80;
 
@@ -76,18 +78,21 @@ pub(crate) fn bracketed_root(
         } else {
             hi = s;
         }
-        let mut next = s - v / dv;
-        if !(next > lo && next < hi) {
-            next = 0.5 * (lo + hi);
-            if next <= lo || next >= hi {
+        let newton = s - v / dv;
+        if newton > lo && newton < hi {
+            let step = (newton - s).abs();
+            s = newton;
+            // Only a Newton step says how close we are (bisection steps do not).
+            if step <= STEP_TOL {
+                break;
+            }
+        } else {
+            let mid = 0.5 * (lo + hi);
+            if mid <= lo || mid >= hi {
                 // The bracket is down to adjacent floats.
                 return (s, iters);
             }
-        }
-        let step = (next - s).abs();
-        s = next;
-        if step <= STEP_TOL {
-            break;
+            s = mid;
         }
     }
     (s, iters)

@@ -123,17 +123,18 @@ impl PreparedFigure {
         }
         // Horizontal line through p; count the pieces on the nearer side of the box.
         let forward = p.x - self.bounds.x0 <= self.bounds.x1 - p.x;
-        let line = Line {
+        let mut line = Line {
             o: p,
             e: Vec2::new(if forward { 1.0 } else { -1.0 }, 0.0),
             g_a: 0.0,
             g_b: 0.0,
+            shrink: query::Shrink::Off,
         };
         if let Reach::Miss = self.reach(&line) {
             return 0;
         }
         let mut none = NoCrossings;
-        self.line_query(&line, &mut none, &mut ())
+        self.line_query(&mut line, &mut none, &mut ())
     }
 
     /// Number of monotone pieces the outline was split into.

@@ -21,6 +21,18 @@ use super::PreparedFigure;
 use crate::solve::{bracketed_root, quadratic_roots, Cubic};
 use crate::stats::Sink;
 
+/// Whether the needed stretch may shrink while the query runs (nearest-hit queries).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Shrink {
+    /// Collect every crossing in the stretch.
+    Off,
+    /// Only the smallest-`g` crossings matter: lower `g_b` to each crossing found.
+    Lower,
+    /// Only the largest-`g` crossings matter: raise `g_a` to each crossing found (the ones
+    /// below then only count by sign).
+    Raise,
+}
+
 /// A line query: line `o + λ e`, winding wanted at `g = g_a`, crossings in `(g_a, g_b)`.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Line {
@@ -32,6 +44,28 @@ pub(crate) struct Line {
     pub g_a: f64,
     /// End of the needed stretch, in units of `g` (may be +inf).
     pub g_b: f64,
+    /// Shrinking of the stretch as crossings are found.
+    pub shrink: Shrink,
+}
+
+/// The next float above `x` (`f64::next_up`, which needs a newer toolchain than ours).
+#[inline]
+fn next_up(x: f64) -> f64 {
+    if x.is_nan() || x == f64::INFINITY {
+        x
+    } else if x == 0.0 {
+        f64::from_bits(1)
+    } else if x > 0.0 {
+        f64::from_bits(x.to_bits() + 1)
+    } else {
+        f64::from_bits(x.to_bits() - 1)
+    }
+}
+
+/// The next float below `x`.
+#[inline]
+fn next_down(x: f64) -> f64 {
+    -next_up(-x)
 }
 
 impl Line {
@@ -123,7 +157,7 @@ impl PreparedFigure {
     /// `(g_a, g_b)` pushed (unsorted).
     pub(crate) fn line_query<S: Sink, C: CrossingSink>(
         &self,
-        line: &Line,
+        line: &mut Line,
         out: &mut C,
         sink: &mut S,
     ) -> i32 {
@@ -195,7 +229,7 @@ fn subtree_piece_range(nodes: &[Node], i: usize) -> (usize, usize) {
 fn piece_crossings<S: Sink, C: CrossingSink>(
     pc: &Piece,
     index: u32,
-    line: &Line,
+    line: &mut Line,
     out: &mut C,
     sink: &mut S,
 ) -> i32 {
@@ -291,12 +325,25 @@ fn piece_crossings<S: Sink, C: CrossingSink>(
 
 /// Files one crossing: before the stretch it adds to the winding, inside it is recorded.
 #[inline(always)]
-fn place<C: CrossingSink>(g: f64, s: f64, piece: u32, sign: i32, line: &Line, out: &mut C) -> i32 {
+fn place<C: CrossingSink>(
+    g: f64,
+    s: f64,
+    piece: u32,
+    sign: i32,
+    line: &mut Line,
+    out: &mut C,
+) -> i32 {
     if g <= line.g_a {
         sign
     } else {
         if g < line.g_b {
             out.push(Crossing { g, s, piece, sign });
+            // Keep crossings equal to this one (they may cancel it), drop those past it.
+            match line.shrink {
+                Shrink::Off => {}
+                Shrink::Lower => line.g_b = next_up(g),
+                Shrink::Raise => line.g_a = next_down(g),
+            }
         }
         0
     }

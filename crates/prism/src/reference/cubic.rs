@@ -1,6 +1,8 @@
 //! Closed-form real roots of polynomials up to degree 3 (the paper's "exact" solve), used only by
-//! the reference intersector. Cardano / trigonometric method, then two Newton steps on the
-//! original polynomial to recover the digits the closed form loses.
+//! the reference intersector. Cardano / trigonometric method, then Newton steps on the original
+//! polynomial (until the step is negligible, at most 6) to recover the digits the closed form
+//! loses; without them the trigonometric branch is off by up to ~1e-1 when one root is huge (a
+//! nearly degenerate cubic, the kurbo #411 failure).
 
 /// Real roots of `a x³ + b x² + c x + d` (any order, repeated roots may appear once or twice).
 /// The cubic term is dropped when it is below 1e-12 of the largest coefficient (relative, so the
@@ -48,7 +50,7 @@ pub fn solve_cubic(a: f64, b: f64, c: f64, d: f64) -> ([f64; 3], usize) {
 }
 
 fn polish(mut x: f64, a: f64, b: f64, c: f64, d: f64) -> f64 {
-    for _ in 0..2 {
+    for _ in 0..6 {
         let f = ((a * x + b) * x + c) * x + d;
         let df = (3.0 * a * x + 2.0 * b) * x + c;
         if df == 0.0 || !df.is_finite() {
@@ -58,7 +60,11 @@ fn polish(mut x: f64, a: f64, b: f64, c: f64, d: f64) -> f64 {
         if !nx.is_finite() {
             break;
         }
+        let step = (nx - x).abs();
         x = nx;
+        if step <= 1e-15 * x.abs().max(1e-3) {
+            break;
+        }
     }
     x
 }

@@ -91,6 +91,11 @@ pub fn line_crossings(
                     let pc = 3.0 * (h1 - h0);
                     let pd = h0;
                     stats.cubics += 1;
+                    if (h0 > 0.0 && h1 > 0.0 && h2 > 0.0 && h3 > 0.0)
+                        || (h0 < 0.0 && h1 < 0.0 && h2 < 0.0 && h3 < 0.0)
+                    {
+                        stats.hull_would_reject += 1;
+                    }
                     match paper_reject(pa, pb, pc, pd) {
                         Some(Rejection::AllPositive) => {
                             stats.rejected_all_positive += 1;
@@ -140,28 +145,53 @@ pub fn contains_2d(fig: &PreparedFigure, p: Point) -> bool {
     fig.fill_rule().is_inside(winding_2d(fig, p))
 }
 
+/// Reusable buffers, so that benchmarks of the reference do not measure the allocator.
+#[derive(Clone, Debug, Default)]
+pub struct Scratch {
+    crossings: Vec<RefCrossing>,
+    hits: Vec<Hit>,
+    /// Counters of the paper's tests, accumulated over every call using this scratch.
+    pub stats: PaperStats,
+}
+
 /// All crossings of the ray with the prism in `(t_min, t_max)`, in increasing `t`.
 pub fn intersect_all(inst: &PrismInstance, ray: &Ray, t_min: f64, t_max: f64, out: &mut Vec<Hit>) {
-    let mut stats = PaperStats::default();
-    intersect_all_with_stats(inst, ray, t_min, t_max, out, &mut stats);
+    let mut scratch = Scratch::default();
+    intersect_all_with(inst, ray, t_min, t_max, out, &mut scratch);
 }
 
 /// Nearest crossing in `(t_min, t_max)`.
 pub fn intersect(inst: &PrismInstance, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit> {
-    let mut out = Vec::new();
-    intersect_all(inst, ray, t_min, t_max, &mut out);
-    out.first().copied()
+    intersect_with(inst, ray, t_min, t_max, &mut Scratch::default())
 }
 
-/// [`intersect_all`], also counting the paper's early rejections into `stats`.
-pub fn intersect_all_with_stats(
+/// [`intersect`] with reusable buffers (and counters in `scratch.stats`).
+pub fn intersect_with(
+    inst: &PrismInstance,
+    ray: &Ray,
+    t_min: f64,
+    t_max: f64,
+    scratch: &mut Scratch,
+) -> Option<Hit> {
+    let mut hits = std::mem::take(&mut scratch.hits);
+    hits.clear();
+    intersect_all_with(inst, ray, t_min, t_max, &mut hits, scratch);
+    let first = hits.first().copied();
+    scratch.hits = hits;
+    first
+}
+
+/// [`intersect_all`] with reusable buffers; the paper's early rejections are counted into
+/// `scratch.stats`.
+pub fn intersect_all_with(
     inst: &PrismInstance,
     ray: &Ray,
     t_min: f64,
     t_max: f64,
     out: &mut Vec<Hit>,
-    stats: &mut PaperStats,
+    scratch: &mut Scratch,
 ) {
+    let stats = &mut scratch.stats;
     let fig = inst.figure();
     if fig.is_empty() {
         return;
@@ -201,8 +231,9 @@ pub fn intersect_all_with_stats(
     }
     // Steps 2–3: project along the extrusion (the local w axis) and cross the figure.
     let e = Vec2::new(d.x / m, d.y / m);
-    let mut xs = Vec::new();
-    line_crossings(fig, o2, e, stats, &mut xs);
+    let xs = &mut scratch.crossings;
+    xs.clear();
+    line_crossings(fig, o2, e, stats, xs);
     for c in xs.iter_mut() {
         c.t /= m; // line parameter in units of e -> ray parameter
     }
@@ -210,7 +241,7 @@ pub fn intersect_all_with_stats(
     xs.sort_by(|a, b| a.t.total_cmp(&b.t));
     // Step 5: walk.
     walk(
-        &xs,
+        xs,
         (t_lo, lo_part),
         (t_hi, hi_part),
         fig.fill_rule(),

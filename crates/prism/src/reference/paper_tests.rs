@@ -13,6 +13,9 @@ pub struct PaperStats {
     pub rejected_monotone: u64,
     /// Cubics whose leading coefficient is zero (cannot be normalised; solved as lower degree).
     pub not_normalisable: u64,
+    /// For comparison only (it does not change what the reference does): cubics the Bernstein
+    /// convex-hull test would have rejected (all four control values strictly on one side).
+    pub hull_would_reject: u64,
 }
 
 impl PaperStats {
@@ -37,6 +40,16 @@ impl PaperStats {
         self.rejected_single_extremum += o.rejected_single_extremum;
         self.rejected_monotone += o.rejected_monotone;
         self.not_normalisable += o.not_normalisable;
+        self.hull_would_reject += o.hull_would_reject;
+    }
+
+    /// Fraction of cubic tests the Bernstein convex-hull test would reject.
+    pub fn hull_rejection_rate(&self) -> f64 {
+        if self.cubics == 0 {
+            0.0
+        } else {
+            self.hull_would_reject as f64 / self.cubics as f64
+        }
     }
 }
 

@@ -108,3 +108,62 @@ pub fn instance(g: &Glyph, fill: FillRule, p: Placement) -> PrismInstance {
     let fig = Arc::new(PreparedFigure::new(g, fill).expect("figure"));
     PrismInstance::new(fig, p).expect("instance")
 }
+
+/// A small deterministic generator (SplitMix64), so tests need no extra dependency.
+pub struct Rng(pub u64);
+
+impl Rng {
+    /// Next 64 random bits.
+    pub fn next_u64(&mut self) -> u64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        z ^ (z >> 31)
+    }
+
+    /// Uniform in [0, 1).
+    pub fn f64(&mut self) -> f64 {
+        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// Uniform in [a, b).
+    pub fn range(&mut self, a: f64, b: f64) -> f64 {
+        a + (b - a) * self.f64()
+    }
+
+    /// Uniform unit vector.
+    pub fn unit(&mut self) -> DVec3 {
+        loop {
+            let v = DVec3::new(
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+                self.range(-1.0, 1.0),
+            );
+            let l = v.length();
+            if l > 0.1 && l <= 1.0 {
+                return v / l;
+            }
+        }
+    }
+}
+
+/// Legacy fonts used by the tests (any that exist).
+pub const TEST_FONTS: [&str; 3] = ["aardvark.ppf", "avalon.ppf", "cupertin.ppf"];
+
+/// Checks that hits alternate enter/leave and pair up (first enters, last leaves), in
+/// increasing t. Returns a description of the first violation.
+pub fn watertight(hits: &[prismtext_prism::Hit]) -> Result<(), String> {
+    if hits.len() % 2 != 0 {
+        return Err(format!("odd number of crossings: {hits:?}"));
+    }
+    for (i, h) in hits.iter().enumerate() {
+        if h.entering != (i % 2 == 0) {
+            return Err(format!("crossing {i} breaks alternation: {hits:?}"));
+        }
+        if i > 0 && hits[i - 1].t > h.t {
+            return Err(format!("not sorted: {hits:?}"));
+        }
+    }
+    Ok(())
+}
