@@ -277,7 +277,32 @@ fn benches(c: &mut Criterion) {
     group.finish();
 }
 
+/// `PRISM_BENCH_LOOP=fast|reference`: only loop over one implementation for the first font (for
+/// `perf stat`), print the ray count and exit.
+fn profile_loop(which: &str) {
+    let Some(f) = font(FONTS[0]) else { return };
+    let ws = workloads(&f);
+    let mut s = Scratch::default();
+    let mut rays = 0usize;
+    let start = Instant::now();
+    while start.elapsed().as_secs_f64() < 3.0 {
+        for w in &ws {
+            if which == "fast" {
+                black_box(run_fast(w));
+            } else {
+                black_box(run_ref(w, &mut s));
+            }
+            rays += w.rays.len();
+        }
+    }
+    println!("{which}: {rays} rays");
+}
+
 fn main() {
+    if let Ok(which) = std::env::var("PRISM_BENCH_LOOP") {
+        profile_loop(&which);
+        return;
+    }
     summary();
     let mut c = Criterion::default().configure_from_args();
     benches(&mut c);

@@ -12,8 +12,9 @@ use prismtext_ppf::FillRule;
 use prismtext_prism::{DVec3, HitPart, PreparedFigure, PrismInstance, Ray};
 
 const FONTS: [&str; 3] = ["aardvark.ppf", "avalon.ppf", "cupertin.ppf"];
-/// Abstain within this distance (times √2 < 1e-9 em) of the outline.
-const EPS: f64 = 7e-10;
+/// The oracle certifies a distance > EPS from the outline and abstains only within 3·EPS,
+/// so exactly a subset of the points within 1e-9 em of the outline is excluded.
+const EPS: f64 = 3e-10;
 
 #[derive(Default, Debug)]
 struct Tally {

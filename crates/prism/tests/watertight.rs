@@ -1,0 +1,145 @@
+//! Test 4: along any ray, the crossings of a closed prism alternate enter/leave and pair up; the
+//! inside state between crossings agrees with the independent oracle; a ray starting inside
+//! first leaves; restricting the parameter range does not change the crossings.
+
+mod common;
+
+use std::sync::Arc;
+
+use common::oracle::{winding, Oracle};
+use common::*;
+use kurbo::Point;
+use prismtext_ppf::{FillRule, Glyph};
+use prismtext_prism::{DVec3, Hit, Placement, PreparedFigure, PrismInstance, Ray};
+
+/// The inside state on the open stretch between consecutive crossings agrees with the oracle
+/// (sampled where the oracle can decide). Returns the number of decided samples.
+pub fn check_states(
+    inst: &PrismInstance,
+    glyph: &Glyph,
+    ray: &Ray,
+    hits: &[Hit],
+) -> Result<u32, String> {
+    let mut decided = 0;
+    for pair in hits.windows(2) {
+        let (a, b) = (pair[0].t, pair[1].t);
+        if b - a <= 1e-7 * (a.abs() + b.abs() + 1.0) {
+            continue;
+        }
+        for f in [0.25, 0.5, 0.75] {
+            let l = inst.frame().point(ray.at(a + (b - a) * f));
+            if l.z < 1e-9 || l.z > 1.0 - 1e-9 {
+                continue;
+            }
+            let Oracle::Winding(w) = winding(glyph, Point::new(l.x, l.y), 7e-10) else {
+                continue;
+            };
+            let inside = inst.figure().fill_rule().is_inside(w);
+            decided += 1;
+            if inside != pair[0].entering {
+                return Err(format!(
+                    "state between t={a} and t={b} (f={f}) is inside={inside} by the oracle, hits say {}: {hits:?}",
+                    pair[0].entering
+                ));
+            }
+        }
+    }
+    Ok(decided)
+}
+
+fn placements() -> [Placement; 3] {
+    let sheared = Placement {
+        origin: DVec3::new(-2.0, 1.0, 0.5),
+        x_axis: DVec3::new(3.0, 0.0, 0.0),
+        y_axis: DVec3::new(0.9, 3.0, 0.0),  // italic shear
+        z_axis: DVec3::new(0.0, 0.0, -0.7), // extrusion towards -z
+    };
+    [simple_placement(1.0, 0.3), oblique_placement(), sheared]
+}
+
+fn run(rays_per_glyph: usize, fill: FillRule, seed: u64) -> (u64, u64) {
+    let mut rng = Rng(seed);
+    let mut rays = 0u64;
+    let mut decided = 0u64;
+    for name in TEST_FONTS {
+        let Some(font) = legacy_font(name) else {
+            return (0, 0);
+        };
+        for glyph in &font.glyphs {
+            let fig = Arc::new(PreparedFigure::new(glyph, fill).unwrap());
+            for p in placements() {
+                let inst = PrismInstance::new(fig.clone(), p).unwrap();
+                let b = inst.bounds();
+                if b.is_empty() {
+                    continue;
+                }
+                for k in 0..rays_per_glyph {
+                    let target =
+                        b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+                    let mut dir = rng.unit();
+                    if k % 5 == 0 {
+                        // Parallel to the caps.
+                        dir = dir - p.z_axis * (dir.dot(p.z_axis) / p.z_axis.length_squared());
+                    }
+                    let ray = Ray::new(target, dir);
+                    rays += 1;
+                    let mut all = Vec::new();
+                    inst.intersect_all(&ray, f64::NEG_INFINITY, f64::INFINITY, &mut all);
+                    if let Err(e) = watertight(&all) {
+                        panic!("{name} /{}: {e} ray {ray:?}", glyph.name);
+                    }
+                    match check_states(&inst, glyph, &ray, &all) {
+                        Ok(n) => decided += n as u64,
+                        Err(e) => panic!("{name} /{}: {e} ray {ray:?}", glyph.name),
+                    }
+                    // Same crossings when the range starts at the origin.
+                    let mut fwd = Vec::new();
+                    inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut fwd);
+                    let tail: Vec<&Hit> = all.iter().filter(|h| h.t > 0.0).collect();
+                    assert_eq!(
+                        tail.len(),
+                        fwd.len(),
+                        "{name} /{} {ray:?}\n{all:?}\n{fwd:?}",
+                        glyph.name
+                    );
+                    for (x, y) in tail.iter().zip(&fwd) {
+                        assert!(
+                            x.entering == y.entering
+                                && (x.t - y.t).abs() <= 1e-12 * (1.0 + x.t.abs())
+                        );
+                    }
+                    // From inside, the first crossing leaves.
+                    if let Some(first) = fwd.first() {
+                        let inside = all.iter().filter(|h| h.t <= 0.0).count() % 2 == 1;
+                        assert_eq!(first.entering, !inside);
+                    }
+                    assert_eq!(
+                        inst.intersect(&ray, 0.0, f64::INFINITY),
+                        fwd.first().copied()
+                    );
+                }
+            }
+        }
+    }
+    (rays, decided)
+}
+
+#[test]
+fn watertight_even_odd() {
+    let (rays, decided) = run(3, FillRule::EvenOdd, 11);
+    println!("{rays} rays, {decided} oracle-decided states");
+}
+
+#[test]
+fn watertight_non_zero() {
+    let (rays, decided) = run(2, FillRule::NonZero, 12);
+    println!("{rays} rays, {decided} oracle-decided states");
+}
+
+/// `cargo test --release -p prismtext-prism --test watertight -- --ignored --nocapture`
+#[test]
+#[ignore]
+fn watertight_many() {
+    let (rays, decided) = run(60, FillRule::EvenOdd, 13);
+    println!("{rays} rays, {decided} oracle-decided states");
+}
