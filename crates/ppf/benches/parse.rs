@@ -40,6 +40,21 @@ fn bench(c: &mut Criterion) {
             }
         })
     });
+    // Baseline in the same run: split on white space and parse every numeric token with std,
+    // building nothing: the cost floor of a naive reader.
+    g.bench_function("baseline_split_and_std_parse", |b| {
+        b.iter(|| {
+            let mut sum = 0.0f64;
+            for f in &fonts {
+                for tok in f.split_ascii_whitespace() {
+                    if let Ok(v) = tok.parse::<f64>() {
+                        sum += v;
+                    }
+                }
+            }
+            std::hint::black_box(sum)
+        })
+    });
     g.bench_function("parse_with_source_map_13_fonts", |b| {
         b.iter(|| {
             for f in &fonts {

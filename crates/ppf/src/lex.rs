@@ -81,11 +81,17 @@ impl<'a> Lexer<'a> {
         Some(v)
     }
 
+    /// Consumes a token just returned by [`Lexer::peek`].
+    #[inline]
+    pub fn consume(&mut self, t: Token<'a>) {
+        self.pos = t.offset + t.text.len();
+    }
+
     /// Consumes and returns the next token.
     #[inline]
     pub fn next(&mut self) -> Option<Token<'a>> {
         let t = self.peek()?;
-        self.pos = t.offset + t.text.len();
+        self.consume(t);
         Some(t)
     }
 
@@ -262,37 +268,36 @@ pub(crate) fn fast_real_prefix(b: &[u8]) -> Option<(f64, usize)> {
         _ => false,
     };
     let mut mant: u64 = 0;
-    let mut digits = 0u32;
-    let mut frac = 0i32;
-    let mut any = false;
+    let int_start = i;
     while let Some(&c) = b.get(i) {
-        if c.is_ascii_digit() {
-            mant = mant.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
-            digits += u32::from(mant != 0);
-            any = true;
-            i += 1;
-        } else {
+        let d = c.wrapping_sub(b'0');
+        if d > 9 {
             break;
         }
+        mant = mant.wrapping_mul(10).wrapping_add(u64::from(d));
+        i += 1;
     }
+    let mut ndigits = i - int_start;
+    let mut frac = 0usize;
     if b.get(i) == Some(&b'.') {
         i += 1;
+        let frac_start = i;
         while let Some(&c) = b.get(i) {
-            if c.is_ascii_digit() {
-                mant = mant.wrapping_mul(10).wrapping_add(u64::from(c - b'0'));
-                digits += u32::from(mant != 0);
-                frac += 1;
-                any = true;
-                i += 1;
-            } else {
+            let d = c.wrapping_sub(b'0');
+            if d > 9 {
                 break;
             }
+            mant = mant.wrapping_mul(10).wrapping_add(u64::from(d));
+            i += 1;
         }
+        frac = i - frac_start;
+        ndigits += frac;
     }
-    if !any || digits > 15 {
+    // At most 19 digits cannot overflow u64; the mantissa must also be exact in f64.
+    if ndigits == 0 || ndigits > 19 || mant > (1u64 << 53) {
         return None;
     }
-    let mut exp10 = -frac;
+    let mut exp10 = -(frac as i32);
     if let Some(&(b'e' | b'E')) = b.get(i) {
         i += 1;
         let eneg = match b.get(i) {
@@ -309,12 +314,12 @@ pub(crate) fn fast_real_prefix(b: &[u8]) -> Option<(f64, usize)> {
         let start = i;
         let mut e: i32 = 0;
         while let Some(&c) = b.get(i) {
-            if c.is_ascii_digit() && e < 10_000 {
-                e = e * 10 + i32::from(c - b'0');
-                i += 1;
-            } else {
+            let d = c.wrapping_sub(b'0');
+            if d > 9 || e > 10_000 {
                 break;
             }
+            e = e * 10 + i32::from(d);
+            i += 1;
         }
         if i == start {
             return None;

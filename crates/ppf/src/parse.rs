@@ -296,14 +296,14 @@ impl<'a, S: Spans> FontReader<'a, S> {
                 };
                 let e = match rt.text {
                     "l" => {
-                        self.lx.next();
+                        self.lx.consume(rt);
                         self.spans.element(rt.offset);
                         Element::Line {
                             start: self.point("a coordinate of an 'l x y' record")?,
                         }
                     }
                     "c" => {
-                        self.lx.next();
+                        self.lx.consume(rt);
                         self.spans.element(rt.offset);
                         let what = "a coordinate of a 'c x0 y0 x1 y1 x2 y2' record";
                         Element::Cubic {
@@ -346,7 +346,6 @@ impl<'a, S: Spans> FontReader<'a, S> {
     }
 
     fn glyph_extensions(&mut self, glyph: &mut Glyph) -> Result<(), Box<ParseError>> {
-        let first_of_name = !self.font.glyphs.iter().any(|g| g.name == glyph.name);
         loop {
             let Some(t) = self.lx.peek() else {
                 return Ok(());
@@ -397,6 +396,8 @@ impl<'a, S: Spans> FontReader<'a, S> {
                 }
                 "kern" => {
                     self.lx.next();
+                    // Kerning belongs to the first glyph of a name (the one lookups find).
+                    let first_of_name = !self.font.glyphs.iter().any(|g| g.name == glyph.name);
                     let mut any = false;
                     while !self.lx.at_line_end() {
                         let Some(r) = self.lx.next() else { break };
