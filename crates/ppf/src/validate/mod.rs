@@ -260,23 +260,26 @@ pub fn check_font(font: &Font, map: &FontSourceMap) -> Vec<Diagnostic> {
         }
         let polys: Vec<geometry::Polyline> = glyph.contours.iter().map(geometry::flatten).collect();
         for (ci, (contour, cspans)) in glyph.contours.iter().zip(&spans.contours).enumerate() {
-            let area = contour.signed_area();
-            let scale = contour
-                .bounding_box()
-                .map_or(0.0, |b| b.width().max(b.height()));
-            if area.abs() <= 1e-12 * scale * scale.max(1e-300) || scale == 0.0 {
-                out.push(Diagnostic::warning(
-                    "W0104",
-                    Some(name),
-                    format!("glyph '{name}' contour {} encloses no area", ci + 1),
-                    cspans.count,
-                    1,
-                ));
-            } else if geometry::self_intersects(&polys[ci]) {
+            // A bow tie has zero net area but encloses some: report the crossing, not the area.
+            if geometry::self_intersects(&polys[ci]) {
                 out.push(Diagnostic::warning(
                     "W0105",
                     Some(name),
                     format!("glyph '{name}' contour {} crosses itself", ci + 1),
+                    cspans.count,
+                    1,
+                ));
+                continue;
+            }
+            let area = contour.signed_area();
+            let scale = contour
+                .bounding_box()
+                .map_or(0.0, |b| b.width().max(b.height()));
+            if scale == 0.0 || area.abs() <= 1e-12 * scale * scale {
+                out.push(Diagnostic::warning(
+                    "W0104",
+                    Some(name),
+                    format!("glyph '{name}' contour {} encloses no area", ci + 1),
                     cspans.count,
                     1,
                 ));
