@@ -46,6 +46,13 @@ pub fn detect(bytes: &[u8]) -> Result<SourceFormat, Error> {
                     format: "SFNT collection",
                     detail: "header is truncated".into(),
                 })?;
+            // The offset table must fit: guards the parsers against absurd counts.
+            if count == 0 || 12 + 4 * u64::from(count) > bytes.len() as u64 {
+                return Err(Error::Malformed {
+                    format: "SFNT collection",
+                    detail: format!("the header lists {count} fonts, which the file cannot hold"),
+                });
+            }
             return Ok(SourceFormat::Collection(count));
         }
         Some(b"typ1") => {
@@ -120,7 +127,7 @@ mod tests {
         assert_eq!(detect(&[0, 1, 0, 0, 9]).unwrap(), SourceFormat::Sfnt);
         assert_eq!(detect(b"OTTO....").unwrap(), SourceFormat::Sfnt);
         assert_eq!(
-            detect(b"ttcf\0\x01\0\0\0\0\0\x02").unwrap(),
+            detect(b"ttcf\0\x01\0\0\0\0\0\x02\0\0\0\x14\0\0\0\x20").unwrap(),
             SourceFormat::Collection(2)
         );
         assert_eq!(detect(b"%!PS-AdobeFont-1.0: X").unwrap(), SourceFormat::Type1);
@@ -132,6 +139,10 @@ mod tests {
     #[test]
     fn refuses_others_clearly() {
         assert!(matches!(detect(b""), Err(Error::Empty)));
+        assert!(matches!(
+            detect(b"ttcf\0\x01\0\0\xff\xff\xff\xff"),
+            Err(Error::Malformed { .. })
+        ));
         let e = detect(b"hello world").unwrap_err().to_string();
         assert!(e.contains("text starting with \"hello world\""), "{e}");
         let e = detect(b"wOF2abcd").unwrap_err().to_string();

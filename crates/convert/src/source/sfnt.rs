@@ -11,6 +11,11 @@ use crate::Error;
 
 /// An opened SFNT font, possibly at a variation location.
 pub(crate) struct SfntSource<'a> {
+    bytes: &'a [u8],
+    index: u32,
+    /// skrifa's scaler, built on first need: the second opinion on glyphs ttf-parser draws
+    /// nothing for (ttf-parser cannot tell an empty glyph from a broken one).
+    second: std::cell::OnceCell<Option<skrifa::ScalerFont>>,
     face: Face<'a>,
     raw: Option<FontRef<'a>>,
     info: SourceInfo,
@@ -134,7 +139,14 @@ impl<'a> SfntSource<'a> {
             names_from,
             instance: (!location.is_empty()).then(|| location.join(" ")),
         };
-        Ok(SfntSource { face, raw, info })
+        Ok(SfntSource {
+            bytes,
+            index,
+            second: std::cell::OnceCell::new(),
+            face,
+            raw,
+            info,
+        })
     }
 }
 
@@ -250,12 +262,14 @@ impl Source for SfntSource<'_> {
 
     fn outline(&self, gid: u32, sink: &mut OutlineCollector) -> Result<(), String> {
         let found = self.face.outline_glyph(gid16(gid), &mut Adapter(sink));
-        // ttf-parser answers None both for an empty glyph (a space) and for an error; an
-        // error is only an error if something was drawn before it.
-        if found.is_none() && !sink.is_empty() {
+        // ttf-parser answers None both for an empty glyph (a space) and for an error.
+        if found.is_some() {
+            return Ok(());
+        }
+        if !sink.is_empty() {
             return Err("the outline data is malformed".into());
         }
-        Ok(())
+        self.confirm_empty(gid)
     }
 
     fn kerning(&self, wanted: &[bool]) -> RawKerning {
@@ -282,5 +296,46 @@ impl Source for SfntSource<'_> {
             }
         }
         Some(out)
+    }
+}
+
+/// Counts drawing commands.
+struct Count(usize);
+
+impl skrifa::PathSink for Count {
+    fn move_to(&mut self, _: f32, _: f32) {
+        self.0 += 1;
+    }
+    fn line_to(&mut self, _: f32, _: f32) {
+        self.0 += 1;
+    }
+    fn quad_to(&mut self, _: f32, _: f32, _: f32, _: f32) {
+        self.0 += 1;
+    }
+    fn curve_to(&mut self, _: f32, _: f32, _: f32, _: f32, _: f32, _: f32) {
+        self.0 += 1;
+    }
+    fn close(&mut self) {}
+}
+
+impl SfntSource<'_> {
+    /// Asks skrifa whether a glyph ttf-parser drew nothing for is really empty.
+    fn confirm_empty(&self, gid: u32) -> Result<(), String> {
+        let scaler = self.second.get_or_init(|| {
+            skrifa::font::Font::new(self.bytes.to_vec(), self.index)
+                .map(|f| skrifa::ScalerFont::unhinted(f, None))
+        });
+        let Some(scaler) = scaler else {
+            return Ok(());
+        };
+        let Some(outline) = scaler.outline(skrifa::GlyphId::new(gid)) else {
+            return Ok(());
+        };
+        let mut count = Count(0);
+        match outline.draw(skrifa::DrawMemory::Scratch, &mut count) {
+            Err(e) => Err(format!("the outline data is malformed ({e})")),
+            Ok(_) if count.0 > 0 => Err("ttf-parser cannot read this outline".into()),
+            Ok(_) => Ok(()),
+        }
     }
 }

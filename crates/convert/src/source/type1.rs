@@ -48,8 +48,13 @@ impl Type1Source {
         }
         let bbox = font.bbox();
         let (ascender, descender) = match &afm {
-            Some(a) if a.ascender.is_some() || a.descender.is_some() => (a.ascender, a.descender),
-            // No AFM: the font bounding box is the only vertical extent a Type 1 font states.
+            // Some AFMs (URW's) state 0 for both: as good as absent.
+            Some(a)
+                if a.ascender.unwrap_or(0.0) != 0.0 || a.descender.unwrap_or(0.0) != 0.0 =>
+            {
+                (a.ascender, a.descender)
+            }
+            // Else the font bounding box is the only vertical extent a Type 1 font states.
             _ => (Some(fixed(bbox.y_max)), Some(fixed(bbox.y_min))),
         };
         let family = font

@@ -21,11 +21,13 @@ LATIN = "U+0020-007E,U+00A0-00FF,U+0131,U+0152-0153,U+0160-0161,U+0178,U+017D-01
 def sub(src, dst, unicodes, extra=()):
     args = [src, f"--unicodes={unicodes}", f"--output-file={dst}", "--layout-features=kern",
             "--name-IDs=*", "--name-languages=*", "--notdef-outline", *extra]
+    if "--no-glyph-names" not in extra:
+        args.append("--glyph-names")
     subset.main(args)
 
 
 # TrueType with composites, GPOS kern (class pairs) and a kern table, post format 2 names.
-sub(DEJAVU + "DejaVuSans.ttf", "DejaVuSans-subset.ttf", LATIN)
+sub(DEJAVU + "DejaVuSans.ttf", "DejaVuSans-subset.ttf", LATIN, ["--legacy-kern"])
 # The same without glyph names (post format 3): names must come from the AGL and uniXXXX.
 sub(DEJAVU + "DejaVuSans.ttf", "DejaVuSans-noname.ttf", "U+0020-007E,U+00E9,U+2212,U+FB01",
     ["--no-glyph-names"])
