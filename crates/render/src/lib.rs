@@ -1,1 +1,32 @@
-//! Placeholder: this crate is being written (see its issue).
+//! The renderer of prismtext: a Whitted ray tracer for RTrace SFF scenes with prism text.
+//!
+//! Pipeline (one module each): [`build`] turns a parsed scene ([`prismtext_scene::Scene`]) into a
+//! [`World`] (shapes in a [`accel::Bvh`], materials, lights, [`Camera`]); [`text`] lays strings
+//! out into glyph prisms; [`render()`] traces the world on all cores into a [`Picture`], which is
+//! saved as PNG or PPM. [`quick`] builds the generated scenes of `prismtext text` and
+//! `prismtext sheet`.
+//!
+//! Frames and units: world space is the scene's space; colours are linear RGB factors written
+//! directly by default ([`picture::Encoding::Direct`], as RTrace does).
+
+pub mod accel;
+pub mod build;
+pub mod camera;
+mod error;
+pub mod geometry;
+pub mod integrator;
+pub mod light;
+pub mod material;
+pub mod picture;
+pub mod quick;
+mod render;
+pub mod sampler;
+pub mod shape;
+pub mod text;
+mod world;
+
+pub use camera::Camera;
+pub use error::RenderError;
+pub use picture::Picture;
+pub use render::{render, RenderOptions, RenderStats};
+pub use world::World;

@@ -1,0 +1,226 @@
+//! From a parsed SFF scene to a [`World`]: materials, lights, camera, and every object as
+//! shapes with transforms flattened down to the leaves.
+
+mod objects;
+
+use std::collections::HashMap;
+
+use glam::DVec3;
+use prismtext_scene as sff;
+
+use crate::accel::Bvh;
+use crate::camera::Camera;
+use crate::light::{Light, LightKind};
+use crate::material::{Material, Rgb, Surface};
+use crate::picture::srgb_decode;
+use crate::shape::MaterialId;
+use crate::text::FontLibrary;
+use crate::world::World;
+use crate::RenderError;
+
+/// Options of the scene conversion.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BuildOptions {
+    /// Linear workflow: colours of the scene are taken as sRGB-encoded and decoded to linear
+    /// (pair with [`crate::picture::Encoding::Srgb`] on output).
+    pub srgb: bool,
+    /// Each bicubic patch becomes `2 n²` triangles.
+    pub patch_subdivisions: usize,
+}
+
+impl Default for BuildOptions {
+    fn default() -> Self {
+        BuildOptions {
+            srgb: false,
+            patch_subdivisions: 16,
+        }
+    }
+}
+
+/// What the conversion found worth saying, and counts for statistics.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BuildReport {
+    /// Warnings, one line each ("file:line:col: what").
+    pub warnings: Vec<String>,
+    /// Glyph prisms placed.
+    pub glyph_instances: usize,
+    /// Distinct glyph figures prepared (shared by the instances).
+    pub distinct_glyphs: usize,
+    /// Memory of the prepared figures, bytes.
+    pub figure_bytes: usize,
+}
+
+/// Converts a scene. Fonts and encodings are looked up through `fonts`.
+pub fn build_world(
+    scene: &sff::Scene,
+    fonts: &mut FontLibrary,
+    opts: &BuildOptions,
+) -> Result<(World, BuildReport), RenderError> {
+    let col = |c: DVec3| -> Rgb {
+        if opts.srgb {
+            Rgb::new(
+                srgb_decode(c.x.clamp(0.0, 1.0)),
+                srgb_decode(c.y.clamp(0.0, 1.0)),
+                srgb_decode(c.z.clamp(0.0, 1.0)),
+            )
+        } else {
+            c
+        }
+    };
+    let v = &scene.view;
+    let camera = Camera::new(v.eye, v.look, v.up, v.half_angle_x_deg, v.half_angle_y_deg).ok_or_else(|| {
+        RenderError::View {
+            location: scene
+                .path
+                .as_ref()
+                .map(|p| format!("{}: ", p.display()))
+                .unwrap_or_default(),
+            message: "eye equals look point, up is parallel to the gaze, or a view angle is outside (0, 90) degrees".into(),
+        }
+    })?;
+    let lights = scene
+        .lights
+        .iter()
+        .map(|l| {
+            let kind = match &l.kind {
+                sff::LightKind::Point => LightKind::Point,
+                sff::LightKind::Spot {
+                    direction,
+                    angle_deg,
+                    factor,
+                } => LightKind::Spot {
+                    direction: direction.try_normalize().unwrap_or(DVec3::NEG_Y),
+                    cos_angle: angle_deg.to_radians().cos(),
+                    factor: *factor,
+                },
+                sff::LightKind::Extended { radius, samples } => LightKind::Sphere {
+                    radius: *radius,
+                    samples: (*samples).max(1),
+                },
+                sff::LightKind::Planar {
+                    v1,
+                    v2,
+                    samples1,
+                    samples2,
+                } => LightKind::Planar {
+                    u: *v1,
+                    v: *v2,
+                    n_u: (*samples1).max(1),
+                    n_v: (*samples2).max(1),
+                },
+            };
+            let b = if l.no_attenuation {
+                -l.brightness
+            } else {
+                l.brightness
+            };
+            // Brightness may exceed 1: decode each channel's fraction only in linear mode.
+            let b = if opts.srgb {
+                Rgb::new(
+                    b.x.signum() * lin(b.x.abs()),
+                    b.y.signum() * lin(b.y.abs()),
+                    b.z.signum() * lin(b.z.abs()),
+                )
+            } else {
+                b
+            };
+            Light::new(l.position, b, kind)
+        })
+        .collect();
+    let surfaces: Vec<Surface> = scene
+        .surfaces
+        .iter()
+        .map(|s| match &s.kind {
+            sff::SurfaceKind::Type1 {
+                color,
+                diffuse,
+                specular,
+                phong,
+                metal,
+                transmission,
+            } => Surface::Phong {
+                color: col(color.abs()),
+                diffuse: *diffuse,
+                specular: *specular,
+                phong: *phong,
+                metal: *metal,
+                transmission: *transmission,
+            },
+            sff::SurfaceKind::Type2 {
+                color,
+                smoothness,
+                metalness,
+                transmission,
+            } => Surface::Strauss {
+                color: col(color.abs()),
+                smoothness: *smoothness,
+                metalness: *metalness,
+                transmission: *transmission,
+            },
+        })
+        .collect();
+    let mut ctx = objects::Context {
+        surfaces: &surfaces,
+        materials: Vec::new(),
+        material_ids: HashMap::new(),
+        fonts,
+        opts,
+        report: BuildReport::default(),
+        texture_kinds_warned: Vec::new(),
+    };
+    let mut shapes = Vec::new();
+    for o in &scene.objects {
+        shapes.extend(ctx.object(o, None)?);
+    }
+    let (n, bytes) = ctx.fonts.prepared();
+    let mut report = ctx.report;
+    report.distinct_glyphs = n;
+    report.figure_bytes = bytes;
+    let materials = ctx.materials;
+    let world = World {
+        camera,
+        background: col(scene.background),
+        ambient: col(scene.ambient),
+        lights,
+        materials,
+        root: Bvh::new(shapes),
+        attenuation: crate::integrator::Attenuation::rtrace((v.look - v.eye).length()),
+    };
+    Ok((world, report))
+}
+
+fn lin(v: f64) -> f64 {
+    if v <= 1.0 {
+        srgb_decode(v)
+    } else {
+        v
+    }
+}
+
+/// Material ids are dense indices into the world's table; one per (surface, refraction) pair.
+pub(crate) fn material_key(surface: u32, ior: f64) -> (u32, u64) {
+    (surface, ior.to_bits())
+}
+
+pub(crate) type MaterialTable = HashMap<(u32, u64), MaterialId>;
+
+pub(crate) fn push_material(
+    materials: &mut Vec<Material>,
+    ids: &mut MaterialTable,
+    surfaces: &[Surface],
+    surface: u32,
+    ior: f64,
+) -> Option<MaterialId> {
+    let key = material_key(surface, ior);
+    if let Some(&id) = ids.get(&key) {
+        return Some(id);
+    }
+    let s = *surfaces.get((surface as usize).checked_sub(1)?)?;
+    let id = MaterialId(materials.len() as u32);
+    materials.push(Material {
+        surface: s,
+        ior: if ior > 0.0 { ior } else { 1.0 },
+    });
+    ids.insert(key, id);
+    Some(id)
+}

@@ -1,0 +1,319 @@
+//! Scene objects → shapes. Transforms are composed on the way down (a CSG or list node's
+//! transform applies on top of its children's) and end at the leaves: polygons, triangles,
+//! patches and glyphs absorb them into their own coordinates; spheres, boxes and cones are
+//! wrapped in one [`Transformed`].
+
+use glam::{DMat3, DVec3};
+use prismtext_scene as sff;
+
+use super::{push_material, BuildOptions, BuildReport, MaterialTable};
+use crate::accel::Bvh;
+use crate::geometry::Affine;
+use crate::material::{Material, Surface};
+use crate::shape::{
+    BicubicPatch, Cone, Csg, CsgOp, Cuboid, GlyphPrism, MaterialId, Polygon, Shape, Sphere,
+    Transformed, Triangle,
+};
+use crate::text::{layout_run, FontLibrary, TextSettings};
+use crate::RenderError;
+
+/// Texture kinds this renderer applies (the others are named in one warning each).
+const IMPLEMENTED_TEXTURES: &[u32] = &[0];
+
+pub(super) struct Context<'a> {
+    pub surfaces: &'a [Surface],
+    pub materials: Vec<Material>,
+    pub material_ids: MaterialTable,
+    pub fonts: &'a mut FontLibrary,
+    pub opts: &'a BuildOptions,
+    pub report: BuildReport,
+    pub texture_kinds_warned: Vec<u32>,
+}
+
+fn err(o: &sff::Object, message: impl Into<String>) -> RenderError {
+    RenderError::Object {
+        location: format!("{}: ", o.location),
+        message: message.into(),
+    }
+}
+
+/// The affine map of an SFF transform (column vectors, translation in the last column).
+fn affine_of(t: &sff::Transform) -> Option<Affine> {
+    let r = t.rows;
+    if r[3][0] != 0.0 || r[3][1] != 0.0 || r[3][2] != 0.0 || r[3][3] == 0.0 {
+        return None;
+    }
+    let w = r[3][3];
+    let mut m = r;
+    for row in m.iter_mut().take(3) {
+        for v in row.iter_mut() {
+            *v /= w;
+        }
+    }
+    m[3] = [0.0, 0.0, 0.0, 1.0];
+    Affine::from_rows_column_vectors(m)
+}
+
+impl Context<'_> {
+    fn material(&mut self, o: &sff::Object, surface: u32) -> Result<MaterialId, RenderError> {
+        push_material(
+            &mut self.materials,
+            &mut self.material_ids,
+            self.surfaces,
+            surface,
+            o.refraction,
+        )
+        .ok_or_else(|| {
+            err(
+                o,
+                format!(
+                    "surface {surface} does not exist (the scene defines {})",
+                    self.surfaces.len()
+                ),
+            )
+        })
+    }
+
+    fn warn(&mut self, msg: String) {
+        self.report.warnings.push(msg);
+    }
+
+    fn textures(&mut self, o: &sff::Object) {
+        for t in &o.textures {
+            let code = t.kind.code();
+            if !IMPLEMENTED_TEXTURES.contains(&code) && !self.texture_kinds_warned.contains(&code) {
+                self.texture_kinds_warned.push(code);
+                self.warn(format!(
+                    "{}: warning: texture {} (type {code}) is not implemented; its objects keep their plain surface",
+                    t.location,
+                    t.kind.name()
+                ));
+            }
+        }
+    }
+
+    /// The shapes of one object under the parent transform `parent`.
+    pub fn object(
+        &mut self,
+        o: &sff::Object,
+        parent: Option<Affine>,
+    ) -> Result<Vec<Box<dyn Shape>>, RenderError> {
+        self.textures(o);
+        let xf = match (&o.transform, parent) {
+            (None, p) => p,
+            (Some(t), p) => {
+                let own = affine_of(t)
+                    .ok_or_else(|| err(o, "the transform is singular or projective (its last row must be 0 0 0 w, w != 0)"))?;
+                Some(match p {
+                    Some(p) => p
+                        .compose(&own)
+                        .ok_or_else(|| err(o, "the composed transform is singular"))?,
+                    None => own,
+                })
+            }
+        };
+        let wrap = |s: Box<dyn Shape>| -> Box<dyn Shape> {
+            match xf {
+                Some(x) => Box::new(Transformed::new(s, x)),
+                None => s,
+            }
+        };
+        let point = |p: DVec3| xf.map_or(p, |x| x.point(p));
+        let mut out: Vec<Box<dyn Shape>> = Vec::new();
+        match &o.kind {
+            sff::ObjectKind::Sphere { center, radius } => {
+                if radius.is_nan() || *radius <= 0.0 {
+                    return Err(err(
+                        o,
+                        format!("sphere radius must be positive, got {radius}"),
+                    ));
+                }
+                let m = self.material(o, o.surface)?;
+                out.push(wrap(Box::new(Sphere::new(*center, *radius, m))));
+            }
+            sff::ObjectKind::Box { center, half_size } => {
+                if half_size.is_nan() || half_size.min_element() <= 0.0 {
+                    return Err(err(o, "box sizes must be positive"));
+                }
+                let m = self.material(o, o.surface)?;
+                out.push(wrap(Box::new(Cuboid::new(*center, *half_size, m))));
+            }
+            sff::ObjectKind::ConeCylinder {
+                base,
+                base_radius,
+                apex,
+                apex_radius,
+            } => {
+                let m = self.material(o, o.surface)?;
+                let c =
+                    Cone::new(*base, *base_radius, *apex, *apex_radius, m).ok_or_else(|| {
+                        err(
+                            o,
+                            "degenerate cone: base and apex coincide or both radii are 0",
+                        )
+                    })?;
+                out.push(wrap(Box::new(c)));
+            }
+            sff::ObjectKind::Patches(ps) => {
+                let m = self.material(o, o.surface)?;
+                for idx in &ps.patches {
+                    let b = idx.map(|i| point(ps.vertices[i as usize] * ps.scale + ps.origin));
+                    let patch = BicubicPatch::from_boundary(b);
+                    for t in patch.tessellate(self.opts.patch_subdivisions, m) {
+                        out.push(Box::new(t));
+                    }
+                }
+            }
+            sff::ObjectKind::Polygons(ps) => {
+                let m = self.material(o, o.surface)?;
+                let mut degenerate = 0;
+                for poly in &ps.polygons {
+                    let verts: Vec<DVec3> = poly
+                        .iter()
+                        .map(|&i| point(ps.vertices[i as usize] * ps.scale + ps.origin))
+                        .collect();
+                    match Polygon::new(&verts, m) {
+                        Some(p) => out.push(Box::new(p)),
+                        None => degenerate += 1,
+                    }
+                }
+                if degenerate > 0 {
+                    self.warn(format!(
+                        "{}: warning: {degenerate} degenerate polygon(s) skipped",
+                        o.location
+                    ));
+                }
+            }
+            sff::ObjectKind::Triangles(ts) => {
+                // Normals: the per-axis scale and then the transform act on them by their
+                // inverse transpose.
+                let normal_map = |n: DVec3| -> DVec3 {
+                    let n = n / ts.scale;
+                    match xf {
+                        Some(x) => x.normal(n),
+                        None => n,
+                    }
+                };
+                let mut degenerate = 0;
+                for t in &ts.triangles {
+                    let surface = if o.surface == 0 {
+                        t.surfaces.map_or(0, |s| s[0])
+                    } else {
+                        o.surface
+                    };
+                    let m = self.material(o, surface)?;
+                    let p = t.vertices.map(|v| point(v * ts.scale + ts.origin));
+                    let n = t.normals.map(normal_map);
+                    match Triangle::new(p, n, m) {
+                        Some(tri) => out.push(Box::new(tri)),
+                        None => degenerate += 1,
+                    }
+                }
+                if degenerate > 0 {
+                    self.warn(format!(
+                        "{}: warning: {degenerate} degenerate triangle(s) skipped",
+                        o.location
+                    ));
+                }
+            }
+            sff::ObjectKind::Text(runs) => {
+                let m = self.material(o, o.surface)?;
+                for run in runs {
+                    self.text_run(o, run, m, xf, &mut out)?;
+                }
+            }
+            sff::ObjectKind::Csg { op, left, right } => {
+                let a = self.union(left, xf)?;
+                let b = self.union(right, xf)?;
+                let op = match op {
+                    sff::CsgOp::Union => CsgOp::Union,
+                    sff::CsgOp::Difference => CsgOp::Difference,
+                    sff::CsgOp::Intersection => CsgOp::Intersection,
+                };
+                match (a, b) {
+                    (Some(a), Some(b)) => out.push(Box::new(Csg::new(op, a, b))),
+                    (Some(a), None) if op != CsgOp::Intersection => out.push(a),
+                    (None, Some(b)) if op == CsgOp::Union => out.push(b),
+                    _ => {}
+                }
+            }
+            sff::ObjectKind::List(children) => {
+                for c in children {
+                    out.extend(self.object(c, xf)?);
+                }
+            }
+        }
+        Ok(out)
+    }
+
+    /// One CSG operand: the union of its objects (a BVH when there are several shapes).
+    fn union(
+        &mut self,
+        objs: &[sff::Object],
+        xf: Option<Affine>,
+    ) -> Result<Option<Box<dyn Shape>>, RenderError> {
+        let mut shapes = Vec::new();
+        for o in objs {
+            shapes.extend(self.object(o, xf)?);
+        }
+        Ok(match shapes.len() {
+            0 => None,
+            1 => shapes.pop(),
+            _ => Some(Box::new(Bvh::new(shapes))),
+        })
+    }
+
+    fn text_run(
+        &mut self,
+        o: &sff::Object,
+        run: &sff::TextRun,
+        m: MaterialId,
+        xf: Option<Affine>,
+        out: &mut Vec<Box<dyn Shape>>,
+    ) -> Result<(), RenderError> {
+        let fail = |message: String| RenderError::Font {
+            location: format!("{}: ", run.location),
+            message: format!("text \"{}\": {message}", run.string),
+        };
+        let font = self.fonts.font(&run.font).map_err(fail)?;
+        let encoding = if run.encoding.is_empty() {
+            None
+        } else {
+            Some(self.fonts.encoding(&run.encoding).map_err(fail)?)
+        };
+        let settings = TextSettings {
+            advance: run.orientation.advance,
+            up: run.orientation.up,
+            extrusion: run.orientation.extrusion,
+            scale: run.scale,
+            spacing: run.spacing,
+        };
+        let layout = layout_run(
+            &font,
+            encoding.as_deref(),
+            &settings,
+            run.position,
+            &run.items,
+        )
+        .map_err(fail)?;
+        for g in layout.glyphs {
+            let figure = font
+                .figure(g.glyph)
+                .map_err(|e| fail(format!("glyph '{}': {e}", font.font.glyphs[g.glyph].name)))?;
+            let mut pl = g.placement;
+            if let Some(x) = xf {
+                pl.origin = x.point(pl.origin);
+                pl.x_axis = x.vector(pl.x_axis);
+                pl.y_axis = x.vector(pl.y_axis);
+                pl.z_axis = x.vector(pl.z_axis);
+            }
+            let inst = prismtext_prism::PrismInstance::new(figure, pl)
+                .map_err(|e| fail(format!("glyph '{}': {e}", font.font.glyphs[g.glyph].name)))?;
+            out.push(Box::new(GlyphPrism::new(inst, m)));
+            self.report.glyph_instances += 1;
+        }
+        let _ = DMat3::IDENTITY;
+        let _ = o;
+        Ok(())
+    }
+}

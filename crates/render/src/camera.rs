@@ -1,0 +1,96 @@
+//! The pinhole camera of an SFF view: eye, look point, up vector and two **half** view angles.
+
+use glam::DVec3;
+
+use crate::geometry::Ray;
+
+/// A pinhole camera. The horizontal half angle spans half the image width and the vertical
+/// one half the height, whatever the image size (as in RTrace: a 30 30 view rendered at 640x480
+/// stretches the picture horizontally).
+#[derive(Clone, Copy, Debug)]
+pub struct Camera {
+    eye: DVec3,
+    /// Unit gaze direction.
+    forward: DVec3,
+    /// Right vector scaled by tan(half horizontal angle).
+    right: DVec3,
+    /// Up vector scaled by tan(half vertical angle).
+    up: DVec3,
+}
+
+impl Camera {
+    /// Creates a camera; `None` when the gaze is null, parallel to `up`, or an angle is outside
+    /// (0°, 90°).
+    pub fn new(
+        eye: DVec3,
+        look: DVec3,
+        up: DVec3,
+        half_h_deg: f64,
+        half_v_deg: f64,
+    ) -> Option<Self> {
+        let forward = (look - eye).try_normalize()?;
+        let right = forward.cross(up).try_normalize()?;
+        let true_up = right.cross(forward);
+        let ok = |a: f64| a > 0.0 && a < 90.0;
+        if !ok(half_h_deg) || !ok(half_v_deg) {
+            return None;
+        }
+        Some(Camera {
+            eye,
+            forward,
+            right: right * half_h_deg.to_radians().tan(),
+            up: true_up * half_v_deg.to_radians().tan(),
+        })
+    }
+
+    /// The eye point.
+    pub fn eye(&self) -> DVec3 {
+        self.eye
+    }
+
+    /// Unit gaze direction.
+    pub fn forward(&self) -> DVec3 {
+        self.forward
+    }
+
+    /// The primary ray through image point (x, y) in pixels, x right and y down, (0, 0) the
+    /// top-left corner of the image and (width, height) the bottom-right one.
+    #[inline]
+    pub fn ray(&self, x: f64, y: f64, width: u32, height: u32) -> Ray {
+        let sx = 2.0 * x / width as f64 - 1.0;
+        let sy = 1.0 - 2.0 * y / height as f64;
+        Ray::new(self.eye, self.forward + self.right * sx + self.up * sy)
+    }
+
+    /// The image height that gives square pixels for a width (from the ratio of the tangents of
+    /// the half angles).
+    pub fn natural_height(&self, width: u32) -> u32 {
+        let r = self.up.length() / self.right.length();
+        ((width as f64 * r).round() as u32).max(1)
+    }
+
+    /// The image width that gives square pixels for a height.
+    pub fn natural_width(&self, height: u32) -> u32 {
+        let r = self.right.length() / self.up.length();
+        ((height as f64 * r).round() as u32).max(1)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn centre_ray_is_the_gaze_and_corners_span_the_half_angles() {
+        let c = Camera::new(DVec3::ZERO, DVec3::NEG_Z, DVec3::Y, 30.0, 20.0).unwrap();
+        let r = c.ray(50.0, 50.0, 100, 100);
+        assert!((r.dir.normalize() - DVec3::NEG_Z).length() < 1e-15);
+        let r = c.ray(100.0, 50.0, 100, 100);
+        let angle = r.dir.angle_between(DVec3::NEG_Z).to_degrees();
+        assert!((angle - 30.0).abs() < 1e-9);
+        assert!(r.dir.x > 0.0, "right is +x for a -z gaze with y up");
+        let r = c.ray(50.0, 0.0, 100, 100);
+        assert!((r.dir.angle_between(DVec3::NEG_Z).to_degrees() - 20.0).abs() < 1e-9);
+        assert!(r.dir.y > 0.0);
+    }
+}

@@ -1,0 +1,349 @@
+//! The Whitted integrator: direct light with shadows from every light, mirror reflection and
+//! refraction, recursively, with the surface model of [`crate::material`].
+
+use glam::DVec3;
+
+use crate::geometry::{robust, Ray};
+use crate::material::Rgb;
+use crate::shape::Shape;
+use crate::world::World;
+
+/// Integrator settings.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct TraceOptions {
+    /// Maximum depth of the ray tree (RTrace's default is 8).
+    pub max_depth: u32,
+    /// Secondary rays whose weight falls below this are not traced (RTrace's shading
+    /// threshold, default 0.01).
+    pub min_weight: f64,
+    /// Whether shadow rays are traced.
+    pub shadows: bool,
+    /// Factor of the ambient term (ambient light × colour × diffuse × this).
+    pub ambient_factor: f64,
+}
+
+impl Default for TraceOptions {
+    fn default() -> Self {
+        TraceOptions {
+            max_depth: 8,
+            min_weight: 0.01,
+            shadows: true,
+            ambient_factor: RTRACE_AMBIENT_FACTOR,
+        }
+    }
+}
+
+/// The ambient factor that reproduces RTrace 8.4.2's pictures (see [`Attenuation`]).
+pub const RTRACE_AMBIENT_FACTOR: f64 = 0.8;
+
+/// Distance fall-off of lights with positive brightness:
+/// `min(1, 1 / (a + b · d / reference_distance))`, `d` the distance from the light.
+///
+/// RTrace's manual only says that positive brightness "attenuates with distance". The defaults
+/// (`a = 0.6`, `b = 0.85`, reference distance = the eye–look distance of the view, ambient factor
+/// 0.8) were fitted to the ground pixels of both reference pictures RTrace 8.4.2 rendered
+/// (`rtrace/reference/`, two scenes whose sizes differ by 4.5×), where they reproduce the
+/// original's values to 0.004 rms (about one 8-bit step). A reference distance of infinity turns
+/// the fall-off off.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Attenuation {
+    /// Constant term `a`.
+    pub a: f64,
+    /// Linear term `b`.
+    pub b: f64,
+    /// The distance that `d` is measured in, world units.
+    pub reference_distance: f64,
+}
+
+impl Default for Attenuation {
+    fn default() -> Self {
+        Attenuation {
+            a: 0.6,
+            b: 0.85,
+            reference_distance: f64::INFINITY,
+        }
+    }
+}
+
+impl Attenuation {
+    /// The RTrace-like fall-off for a view whose eye and look point are `gaze_distance` apart.
+    pub fn rtrace(gaze_distance: f64) -> Self {
+        Attenuation {
+            reference_distance: gaze_distance,
+            ..Default::default()
+        }
+    }
+
+    /// No fall-off at all.
+    pub fn none() -> Self {
+        Attenuation::default()
+    }
+
+    #[inline]
+    fn factor(&self, d: f64) -> f64 {
+        if self.reference_distance.is_finite() && self.reference_distance > 0.0 {
+            (1.0 / (self.a + self.b * d / self.reference_distance)).min(1.0)
+        } else {
+            1.0
+        }
+    }
+}
+
+/// Ray counts of one thread (summed at the end).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct RayStats {
+    /// Camera rays.
+    pub primary: u64,
+    /// Reflected and refracted rays.
+    pub secondary: u64,
+    /// Shadow rays.
+    pub shadow: u64,
+}
+
+impl RayStats {
+    /// All rays.
+    pub fn total(&self) -> u64 {
+        self.primary + self.secondary + self.shadow
+    }
+
+    /// Adds another thread's counts.
+    pub fn add(&mut self, o: &RayStats) {
+        self.primary += o.primary;
+        self.secondary += o.secondary;
+        self.shadow += o.shadow;
+    }
+}
+
+/// Refraction indices of the media a ray is inside, innermost last (air = 1 below the stack).
+#[derive(Clone, Copy, Debug)]
+struct Media {
+    iors: [f64; 8],
+    len: usize,
+}
+
+impl Media {
+    const AIR: Media = Media {
+        iors: [1.0; 8],
+        len: 0,
+    };
+
+    fn current(&self) -> f64 {
+        if self.len == 0 {
+            1.0
+        } else {
+            self.iors[self.len - 1]
+        }
+    }
+
+    fn outer(&self) -> f64 {
+        if self.len <= 1 {
+            1.0
+        } else {
+            self.iors[self.len - 2]
+        }
+    }
+
+    fn push(mut self, ior: f64) -> Media {
+        if self.len < self.iors.len() {
+            self.iors[self.len] = ior;
+            self.len += 1;
+        } else {
+            self.iors[self.len - 1] = ior;
+        }
+        self
+    }
+
+    fn pop(mut self) -> Media {
+        self.len = self.len.saturating_sub(1);
+        self
+    }
+}
+
+/// Traces rays through a world.
+pub struct Integrator<'w> {
+    world: &'w World,
+    opts: TraceOptions,
+}
+
+/// A deterministic hash (splitmix64), so area-light jitter depends only on where a sample is,
+/// never on which thread computes it.
+#[inline]
+pub fn hash64(mut x: u64) -> u64 {
+    x = x.wrapping_add(0x9E37_79B9_7F4A_7C15);
+    x = (x ^ (x >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+    x = (x ^ (x >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+    x ^ (x >> 31)
+}
+
+#[inline]
+fn unit_f64(h: u64) -> f64 {
+    (h >> 11) as f64 * (1.0 / (1u64 << 53) as f64)
+}
+
+impl<'w> Integrator<'w> {
+    /// Creates an integrator.
+    pub fn new(world: &'w World, opts: TraceOptions) -> Self {
+        Integrator { world, opts }
+    }
+
+    /// The colour seen along a camera ray; `seed` identifies the sample (for area-light
+    /// jitter).
+    pub fn trace_primary(&self, ray: &Ray, seed: u64, stats: &mut RayStats) -> Rgb {
+        stats.primary += 1;
+        self.trace(ray, 0, 1.0, Media::AIR, seed, stats)
+    }
+
+    fn trace(
+        &self,
+        ray: &Ray,
+        depth: u32,
+        weight: f64,
+        media: Media,
+        seed: u64,
+        stats: &mut RayStats,
+    ) -> Rgb {
+        let world = self.world;
+        let Some(hit) = world.root.intersect(ray, 0.0, f64::INFINITY) else {
+            return world.background;
+        };
+        let s = hit.surface(ray);
+        let Some(mat) = world.materials.get(s.material.0 as usize) else {
+            return world.background;
+        };
+        let k = mat.surface.coefficients();
+        let dir = ray.dir.normalize();
+        let view = -dir;
+        // Which side the ray arrives from, by the geometric normal (robust for open surfaces).
+        let from_outside = s.ng.dot(dir) < 0.0;
+        // Normals facing the viewer (RTrace normal mode 0).
+        let (ng, mut ns) = if from_outside {
+            (s.ng, s.ns)
+        } else {
+            (-s.ng, -s.ns)
+        };
+        if ns.dot(view) < 0.0 {
+            ns = ng;
+        }
+
+        let mut color = world.ambient * k.diffuse * self.opts.ambient_factor;
+        let has_spec = k.specular.max_element() > 0.0;
+        for (li, light) in world.lights.iter().enumerate() {
+            let n = light.sample_count();
+            let mut sum = Rgb::ZERO;
+            for i in 0..n {
+                let h =
+                    hash64(seed ^ hash64(((depth as u64) << 48) ^ ((li as u64) << 32) ^ i as u64));
+                let lp = light.sample_point(i, unit_f64(h), unit_f64(hash64(h)));
+                let to_light = lp - s.p;
+                let dist = to_light.length();
+                if dist <= 0.0 {
+                    continue;
+                }
+                let l = to_light / dist;
+                let ndl = ns.dot(l);
+                // A light behind the geometric surface cannot reach it, whatever the shading
+                // normal says.
+                if ndl <= 0.0 || ng.dot(l) <= 0.0 {
+                    continue;
+                }
+                let cone = light.cone_factor(-l);
+                if cone <= 0.0 {
+                    continue;
+                }
+                if self.opts.shadows {
+                    stats.shadow += 1;
+                    let (sray, tmax) = robust::spawn_to(s.p, s.p_err, ng, lp);
+                    if world.root.occluded(&sray, 0.0, tmax) {
+                        continue;
+                    }
+                }
+                let att = world.attenuation.factor(dist);
+                let fall = Rgb::ONE - light.attenuated * (1.0 - att);
+                let mut c = k.diffuse * ndl;
+                if has_spec {
+                    let r = reflect(-l, ns);
+                    let rv = r.dot(view);
+                    if rv > 0.0 {
+                        c += k.specular * rv.powf(k.exponent);
+                    }
+                }
+                sum += light.color * fall * cone * c;
+            }
+            color += sum / n as f64;
+        }
+
+        if depth + 1 >= self.opts.max_depth {
+            return color;
+        }
+        // Transmission (with total internal reflection folded into the reflection weight).
+        let mut refl_w = k.reflection;
+        let tw = weight * k.transmission.max_element();
+        if tw > self.opts.min_weight {
+            let (n1, n2, media_t) = if from_outside {
+                (media.current(), mat.ior, media.push(mat.ior))
+            } else {
+                (media.current(), media.outer(), media.pop())
+            };
+            match refract(dir, ns, n1 / n2) {
+                Some(t) => {
+                    stats.secondary += 1;
+                    let r = robust::spawn(s.p, s.p_err, ng, t);
+                    color += k.transmission
+                        * self.trace(&r, depth + 1, tw, media_t, hash64(seed ^ 0x7472), stats);
+                }
+                None => refl_w += k.transmission,
+            }
+        }
+        let rw = weight * refl_w.max_element();
+        if rw > self.opts.min_weight {
+            stats.secondary += 1;
+            let rd = reflect(dir, ns);
+            let rd = if rd.dot(ng) <= 0.0 {
+                reflect(dir, ng)
+            } else {
+                rd
+            };
+            let r = robust::spawn(s.p, s.p_err, ng, rd);
+            color += refl_w * self.trace(&r, depth + 1, rw, media, hash64(seed ^ 0x7266), stats);
+        }
+        color
+    }
+}
+
+/// Mirror `d` about the plane of unit normal `n`.
+#[inline]
+fn reflect(d: DVec3, n: DVec3) -> DVec3 {
+    d - n * (2.0 * d.dot(n))
+}
+
+/// Refracts unit `d` through a surface with unit normal `n` facing the incoming ray, with
+/// `eta = n1 / n2`; `None` on total internal reflection.
+#[inline]
+fn refract(d: DVec3, n: DVec3, eta: f64) -> Option<DVec3> {
+    let cos_i = -d.dot(n);
+    let k = 1.0 - eta * eta * (1.0 - cos_i * cos_i);
+    if k < 0.0 {
+        return None;
+    }
+    Some(d * eta + n * (eta * cos_i - k.sqrt()))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn refraction_obeys_snell() {
+        let d = DVec3::new(0.6, -0.8, 0.0);
+        let t = refract(d, DVec3::Y, 1.0 / 1.5).unwrap().normalize();
+        let sin_i = 0.6;
+        let sin_t = t.x;
+        assert!((sin_i / sin_t - 1.5).abs() < 1e-12);
+        assert!(refract(
+            DVec3::new(0.9, -0.435_889_894_354_067_4, 0.0),
+            DVec3::Y,
+            1.5
+        )
+        .is_none());
+    }
+}

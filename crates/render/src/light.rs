@@ -1,0 +1,125 @@
+//! Light sources (SFF "Lights" list): point, spot, extended sphere and planar lights.
+
+use glam::DVec3;
+
+use crate::material::Rgb;
+
+/// The kind of a light and its own parameters.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum LightKind {
+    /// Type 1: a point.
+    Point,
+    /// Type 2: a spot; intensity `((cos θ - cos a) / (1 - cos a))^(1 / factor)` inside the cone
+    /// of half angle `a` around `direction`, 0 outside.
+    Spot {
+        /// Unit direction the spot points to.
+        direction: DVec3,
+        /// cos of the cone's half angle.
+        cos_angle: f64,
+        /// Fall-off factor (> 0).
+        factor: f64,
+    },
+    /// Type 3: a sphere of `radius` sampled at `samples` points (soft shadows).
+    Sphere {
+        /// Radius, world units.
+        radius: f64,
+        /// Shadow samples per shading point (>= 1).
+        samples: u32,
+    },
+    /// Type 4: the parallelogram `position + a·u + b·v`, a, b ∈ [0, 1], sampled on a jittered
+    /// `n_u × n_v` grid.
+    Planar {
+        /// First edge vector, world units.
+        u: DVec3,
+        /// Second edge vector, world units.
+        v: DVec3,
+        /// Samples along `u` (>= 1).
+        n_u: u32,
+        /// Samples along `v` (>= 1).
+        n_v: u32,
+    },
+}
+
+/// A light source.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Light {
+    /// Position (centre for extended lights), world units.
+    pub position: DVec3,
+    /// Brightness per channel (absolute value of the SFF numbers).
+    pub color: Rgb,
+    /// Per channel: 1 when the brightness falls off with distance (positive SFF brightness),
+    /// 0 when it does not (negative SFF brightness).
+    pub attenuated: Rgb,
+    /// Kind and parameters.
+    pub kind: LightKind,
+}
+
+impl Light {
+    /// A light from SFF brightness numbers (a negative channel means no attenuation).
+    pub fn new(position: DVec3, brightness: Rgb, kind: LightKind) -> Self {
+        Light {
+            position,
+            color: brightness.abs(),
+            attenuated: Rgb::new(
+                (brightness.x >= 0.0) as u8 as f64,
+                (brightness.y >= 0.0) as u8 as f64,
+                (brightness.z >= 0.0) as u8 as f64,
+            ),
+            kind,
+        }
+    }
+
+    /// Number of shadow samples this light takes per shading point.
+    pub fn sample_count(&self) -> u32 {
+        match self.kind {
+            LightKind::Point | LightKind::Spot { .. } => 1,
+            LightKind::Sphere { samples, .. } => samples.max(1),
+            LightKind::Planar { n_u, n_v, .. } => n_u.max(1) * n_v.max(1),
+        }
+    }
+
+    /// The `i`-th sample point of the light for jitter values `(ju, jv)` in [0, 1)²
+    /// (stratified: sample `i` keeps to its own cell).
+    pub fn sample_point(&self, i: u32, ju: f64, jv: f64) -> DVec3 {
+        match self.kind {
+            LightKind::Point | LightKind::Spot { .. } => self.position,
+            LightKind::Sphere { radius, samples } => {
+                // Stratify the sphere's area in equal-area bands (z) and jittered longitude.
+                let n = samples.max(1) as f64;
+                let z = 1.0 - 2.0 * ((i as f64 + ju) / n);
+                let phi = std::f64::consts::TAU * (i as f64 * 0.618_033_988_749_895 + jv).fract();
+                let r = (1.0 - z * z).max(0.0).sqrt();
+                self.position + DVec3::new(r * phi.cos(), r * phi.sin(), z) * radius
+            }
+            LightKind::Planar { u, v, n_u, n_v } => {
+                let (nu, nv) = (n_u.max(1), n_v.max(1));
+                let (iu, iv) = (i % nu, i / nu);
+                let a = (iu as f64 + ju) / nu as f64;
+                let b = (iv as f64 + jv) / nv as f64;
+                self.position + u * a + v * b
+            }
+        }
+    }
+
+    /// Spot fall-off toward `dir_from_light` (unit, from the light to the point); 1 for lights
+    /// without a cone.
+    pub fn cone_factor(&self, dir_from_light: DVec3) -> f64 {
+        match self.kind {
+            LightKind::Spot {
+                direction,
+                cos_angle,
+                factor,
+            } => {
+                let c = dir_from_light.dot(direction);
+                if c <= cos_angle {
+                    0.0
+                } else if cos_angle >= 1.0 {
+                    1.0
+                } else {
+                    ((c - cos_angle) / (1.0 - cos_angle)).powf(1.0 / factor.max(1e-6))
+                }
+            }
+            _ => 1.0,
+        }
+    }
+}

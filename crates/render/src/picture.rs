@@ -1,0 +1,167 @@
+//! The rendered picture and its encoding to PNG or PPM, written atomically.
+
+use std::path::Path;
+
+use crate::error::RenderError;
+use crate::material::Rgb;
+
+/// How computed colours become 8-bit values.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Encoding {
+    /// Computed values written directly (no transfer curve), as RTrace does, so an RTrace scene
+    /// looks as its author tuned it: `min(255, round(256 v))`, RTrace's own quantisation (its
+    /// pictures show the background 0.196 0.6 0.8 as 50 154 205).
+    #[default]
+    Direct,
+    /// Linear values encoded with the sRGB transfer curve (linear workflow).
+    Srgb,
+}
+
+/// A picture of linear (computed) colours, row-major, top row first.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Picture {
+    width: u32,
+    height: u32,
+    pixels: Vec<Rgb>,
+}
+
+impl Picture {
+    /// A black picture.
+    pub fn new(width: u32, height: u32) -> Self {
+        Picture {
+            width,
+            height,
+            pixels: vec![Rgb::ZERO; width as usize * height as usize],
+        }
+    }
+
+    /// Width, pixels.
+    pub fn width(&self) -> u32 {
+        self.width
+    }
+
+    /// Height, pixels.
+    pub fn height(&self) -> u32 {
+        self.height
+    }
+
+    /// The colour at (x, y).
+    pub fn get(&self, x: u32, y: u32) -> Rgb {
+        self.pixels[y as usize * self.width as usize + x as usize]
+    }
+
+    /// Sets the colour at (x, y).
+    pub fn set(&mut self, x: u32, y: u32, c: Rgb) {
+        self.pixels[y as usize * self.width as usize + x as usize] = c;
+    }
+
+    /// All pixels, row-major.
+    pub fn pixels(&self) -> &[Rgb] {
+        &self.pixels
+    }
+
+    /// 8-bit RGB bytes, row-major.
+    pub fn to_rgb8(&self, enc: Encoding) -> Vec<u8> {
+        let mut out = Vec::with_capacity(self.pixels.len() * 3);
+        for c in &self.pixels {
+            for v in [c.x, c.y, c.z] {
+                let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
+                out.push(match enc {
+                    Encoding::Direct => (v * 256.0).round().min(255.0) as u8,
+                    Encoding::Srgb => (srgb_encode(v) * 255.0).round() as u8,
+                });
+            }
+        }
+        out
+    }
+
+    /// Encodes as PNG.
+    pub fn to_png(&self, enc: Encoding) -> Result<Vec<u8>, String> {
+        let mut buf = Vec::new();
+        let encoder = ::image::codecs::png::PngEncoder::new(&mut buf);
+        ::image::ImageEncoder::write_image(
+            encoder,
+            &self.to_rgb8(enc),
+            self.width,
+            self.height,
+            ::image::ExtendedColorType::Rgb8,
+        )
+        .map_err(|e| e.to_string())?;
+        Ok(buf)
+    }
+
+    /// Encodes as binary PPM (P6).
+    pub fn to_ppm(&self, enc: Encoding) -> Vec<u8> {
+        let mut buf = format!("P6\n{} {}\n255\n", self.width, self.height).into_bytes();
+        buf.extend_from_slice(&self.to_rgb8(enc));
+        buf
+    }
+
+    /// Writes the picture to `path` (format from the extension: `.png` or `.ppm`), through a
+    /// temporary file and a rename, so no half-written image is ever left behind.
+    pub fn save(&self, path: &Path, enc: Encoding) -> Result<(), RenderError> {
+        let ext = path
+            .extension()
+            .map(|e| e.to_string_lossy().to_ascii_lowercase())
+            .unwrap_or_default();
+        let bytes = match ext.as_str() {
+            "png" => self.to_png(enc).map_err(|message| RenderError::Write {
+                path: path.to_path_buf(),
+                message,
+            })?,
+            "ppm" => self.to_ppm(enc),
+            _ => {
+                return Err(RenderError::Format {
+                    path: path.to_path_buf(),
+                })
+            }
+        };
+        prismtext_ppf::save_atomic(path, &bytes).map_err(|e| RenderError::Write {
+            path: path.to_path_buf(),
+            message: e.to_string(),
+        })
+    }
+}
+
+/// The sRGB transfer curve (linear → encoded), for values in [0, 1].
+pub fn srgb_encode(v: f64) -> f64 {
+    if v <= 0.003_130_8 {
+        12.92 * v
+    } else {
+        1.055 * v.powf(1.0 / 2.4) - 0.055
+    }
+}
+
+/// The inverse sRGB curve (encoded → linear), for values in [0, 1].
+pub fn srgb_decode(v: f64) -> f64 {
+    if v <= 0.040_45 {
+        v / 12.92
+    } else {
+        ((v + 0.055) / 1.055).powf(2.4)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn srgb_round_trips() {
+        for i in 0..=100 {
+            let v = i as f64 / 100.0;
+            assert!((srgb_decode(srgb_encode(v)) - v).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn ppm_has_header_and_bytes() {
+        let mut p = Picture::new(2, 1);
+        p.set(1, 0, Rgb::new(1.0, 0.5, 2.0));
+        let b = p.to_ppm(Encoding::Direct);
+        assert_eq!(&b[..11], b"P6\n2 1\n255\n");
+        assert_eq!(&b[11..], &[0, 0, 0, 255, 128, 255]);
+        let mut p = Picture::new(1, 1);
+        p.set(0, 0, Rgb::new(0.196, 0.6, 0.8));
+        assert_eq!(p.to_rgb8(Encoding::Direct), vec![50, 154, 205]);
+    }
+}

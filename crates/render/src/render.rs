@@ -1,0 +1,128 @@
+//! The driver: splits the image into tiles, traces them on a rayon pool, and assembles the
+//! picture. The result does not depend on the number of threads (every sample's value depends
+//! only on its image position).
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+use rayon::prelude::*;
+
+use crate::error::RenderError;
+use crate::integrator::{Integrator, RayStats, TraceOptions};
+use crate::picture::Picture;
+use crate::sampler::{AaOptions, TileSampler};
+use crate::world::World;
+
+/// Everything that controls one rendering.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RenderOptions {
+    /// Image width, pixels.
+    pub width: u32,
+    /// Image height, pixels.
+    pub height: u32,
+    /// Anti-aliasing.
+    pub aa: AaOptions,
+    /// Integrator settings.
+    pub trace: TraceOptions,
+    /// Worker threads; 0 = one per core.
+    pub threads: usize,
+    /// Tile edge, pixels.
+    pub tile: u32,
+}
+
+impl RenderOptions {
+    /// Defaults for an image size.
+    pub fn new(width: u32, height: u32) -> Self {
+        RenderOptions {
+            width,
+            height,
+            aa: AaOptions::default(),
+            trace: TraceOptions::default(),
+            threads: 0,
+            tile: 16,
+        }
+    }
+}
+
+/// What a rendering did.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RenderStats {
+    /// Ray counts.
+    pub rays: RayStats,
+    /// Wall-clock time of the tracing (scene building excluded).
+    pub elapsed: Duration,
+    /// Threads used.
+    pub threads: usize,
+}
+
+impl RenderStats {
+    /// Rays per second of wall-clock time.
+    pub fn rays_per_second(&self) -> f64 {
+        self.rays.total() as f64 / self.elapsed.as_secs_f64().max(1e-9)
+    }
+}
+
+/// Renders a world. `progress(done, total)` is called after each tile (from worker threads).
+pub fn render(
+    world: &World,
+    opts: &RenderOptions,
+    progress: &(dyn Fn(usize, usize) + Sync),
+) -> Result<(Picture, RenderStats), RenderError> {
+    if opts.width == 0 || opts.height == 0 || opts.width > 65_536 || opts.height > 65_536 {
+        return Err(RenderError::ImageSize {
+            width: opts.width,
+            height: opts.height,
+        });
+    }
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.threads)
+        .build()
+        .map_err(|e| RenderError::Threads(e.to_string()))?;
+    let threads = pool.current_num_threads();
+    let integrator = Integrator::new(world, opts.trace);
+    let sampler = TileSampler {
+        cam: &world.camera,
+        integrator: &integrator,
+        width: opts.width,
+        height: opts.height,
+        aa: opts.aa,
+    };
+    let ts = opts.tile.max(1);
+    let (nx, ny) = (opts.width.div_ceil(ts), opts.height.div_ceil(ts));
+    let total = (nx * ny) as usize;
+    let done = AtomicUsize::new(0);
+    let start = Instant::now();
+    let tiles: Vec<(u32, u32, Vec<crate::material::Rgb>, RayStats)> = pool.install(|| {
+        (0..total)
+            .into_par_iter()
+            .map(|i| {
+                let (tx, ty) = (i as u32 % nx, i as u32 / nx);
+                let (x0, y0) = (tx * ts, ty * ts);
+                let (x1, y1) = ((x0 + ts).min(opts.width), (y0 + ts).min(opts.height));
+                let mut stats = RayStats::default();
+                let px = sampler.tile(x0, y0, x1, y1, &mut stats);
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+                (x0, y0, px, stats)
+            })
+            .collect()
+    });
+    let elapsed = start.elapsed();
+    let mut pic = Picture::new(opts.width, opts.height);
+    let mut rays = RayStats::default();
+    for (x0, y0, px, stats) in tiles {
+        rays.add(&stats);
+        let tw = (ts.min(opts.width - x0)) as usize;
+        for (k, c) in px.into_iter().enumerate() {
+            let (i, j) = ((k % tw) as u32, (k / tw) as u32);
+            pic.set(x0 + i, y0 + j, c);
+        }
+    }
+    Ok((
+        pic,
+        RenderStats {
+            rays,
+            elapsed,
+            threads,
+        },
+    ))
+}

@@ -1,0 +1,172 @@
+//! One glyph of 3D text (SFF object 7): a prism from the prism core, sharing its prepared
+//! figure with every other instance of the same glyph of the same font.
+
+use std::sync::Arc;
+
+use glam::DVec3;
+use prismtext_prism::{HitPart, PreparedFigure, PrismInstance};
+
+use super::{Hit, LocalHit, LocalSurface, MaterialId, Shape};
+use crate::geometry::{robust, Aabb, Ray};
+
+/// Relative tolerance of the prism core's roots, as a fraction of the glyph's size: the spawn
+/// offset of secondary rays covers it, so they never find the wall they leave.
+const GLYPH_REL_TOLERANCE: f64 = 1e-9;
+
+/// A placed glyph prism. `LocalHit` encoding of the prism's [`HitPart`]:
+/// `a = 0` base cap, `a = 1` top cap, `a = 2 + 4 * contour` side wall with `b = element` and
+/// `u = curve parameter`.
+pub struct GlyphPrism {
+    inst: PrismInstance,
+    material: MaterialId,
+    /// Absolute tolerance of hit points, world units (relative to the glyph's size).
+    tol: f64,
+    bounds: Aabb,
+}
+
+impl GlyphPrism {
+    /// Wraps an instance.
+    pub fn new(inst: PrismInstance, material: MaterialId) -> Self {
+        let pl = inst.placement();
+        let size = pl.x_axis.length() + pl.y_axis.length() + pl.z_axis.length();
+        let b = inst.bounds();
+        GlyphPrism {
+            tol: size * GLYPH_REL_TOLERANCE,
+            bounds: Aabb::new(b.min, b.max).padded(0.0),
+            inst,
+            material,
+        }
+    }
+
+    /// The wrapped instance.
+    pub fn instance(&self) -> &PrismInstance {
+        &self.inst
+    }
+
+    /// The shared figure.
+    pub fn figure(&self) -> &Arc<PreparedFigure> {
+        self.inst.figure()
+    }
+
+    fn encode(part: HitPart) -> LocalHit {
+        match part {
+            HitPart::BaseCap => LocalHit::default(),
+            HitPart::TopCap => LocalHit {
+                a: 1,
+                ..Default::default()
+            },
+            HitPart::Side {
+                contour,
+                element,
+                param,
+            } => LocalHit {
+                a: 2 + 4 * contour,
+                b: element,
+                u: param,
+                v: 0.0,
+            },
+        }
+    }
+
+    fn decode(local: &LocalHit) -> HitPart {
+        match local.a {
+            0 => HitPart::BaseCap,
+            1 => HitPart::TopCap,
+            a => HitPart::Side {
+                contour: (a - 2) / 4,
+                element: local.b,
+                param: local.u,
+            },
+        }
+    }
+
+    fn wrap<'a>(&'a self, h: prismtext_prism::Hit) -> Hit<'a> {
+        Hit::new(h.t, h.entering, self, Self::encode(h.part))
+    }
+}
+
+impl Shape for GlyphPrism {
+    fn bounds(&self) -> Aabb {
+        self.bounds
+    }
+
+    #[inline]
+    fn intersect<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit<'a>> {
+        let r = prismtext_prism::Ray {
+            origin: ray.origin,
+            dir: ray.dir,
+        };
+        self.inst.intersect(&r, t_min, t_max).map(|h| self.wrap(h))
+    }
+
+    fn intersect_all<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64, out: &mut Vec<Hit<'a>>) {
+        let r = prismtext_prism::Ray {
+            origin: ray.origin,
+            dir: ray.dir,
+        };
+        let mut hits = Vec::new();
+        self.inst.intersect_all(&r, t_min, t_max, &mut hits);
+        out.extend(hits.into_iter().map(|h| self.wrap(h)));
+    }
+
+    fn contains(&self, p: DVec3) -> bool {
+        self.inst.contains(p)
+    }
+
+    fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
+        let r = prismtext_prism::Ray {
+            origin: ray.origin,
+            dir: ray.dir,
+        };
+        let ph = prismtext_prism::Hit {
+            t: hit.t,
+            // CSG rewrites `entering` for the combined solid; the prism's own flag is that
+            // one undone by the flip.
+            entering: hit.entering ^ hit.flipped,
+            part: Self::decode(&hit.local),
+        };
+        let n = self.inst.normal(&r, &ph);
+        // Re-project the point onto the part it hit, in the glyph's local frame: a cap point
+        // gets w exactly 0 or 1, a wall point the outline's own (u, v) at the hit's curve
+        // parameter. The point is then on the surface up to the rounding of the placement map.
+        let mut local = self.inst.frame().point(ray.at(hit.t));
+        match ph.part {
+            HitPart::BaseCap => local.z = 0.0,
+            HitPart::TopCap => local.z = 1.0,
+            HitPart::Side {
+                contour,
+                element,
+                param,
+            } => {
+                if let Some(seg) = self.inst.figure().segment(contour, element) {
+                    use kurbo::ParamCurve;
+                    let q = seg.to_path_seg().eval(param.clamp(0.0, 1.0));
+                    local.x = q.x;
+                    local.y = q.y;
+                }
+            }
+        }
+        let pl = self.inst.placement();
+        let p = pl.to_world(local);
+        let mag = pl.origin.abs()
+            + pl.x_axis.abs() * local.x.abs()
+            + pl.y_axis.abs() * local.y.abs()
+            + pl.z_axis.abs() * local.z.abs();
+        let p_err = mag * robust::gamma(8) + DVec3::splat(self.tol);
+        LocalSurface {
+            p,
+            p_err,
+            ng: n,
+            ns: n,
+        }
+    }
+
+    fn material(&self) -> MaterialId {
+        self.material
+    }
+
+    fn memory_bytes(&self) -> usize {
+        // The figure is shared: counted once per font glyph by the text builder.
+        std::mem::size_of::<Self>()
+    }
+}

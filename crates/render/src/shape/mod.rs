@@ -1,0 +1,196 @@
+//! The shape contract and every primitive, one file each.
+//!
+//! A [`Shape`] answers the cheap questions first: [`Shape::intersect`] returns a small [`Hit`]
+//! (distance, entering flag, which leaf, a few leaf-specific numbers), and only the nearest hit
+//! is turned into a full [`SurfacePoint`] (point, error bound, normals, material) through
+//! [`Hit::surface`]. CSG needs every crossing of a ray with a solid: [`Shape::intersect_all`].
+//! Aggregates (the BVH, CSG nodes, transforms) are shapes too, so the integrator holds one
+//! shape and does not care what is inside.
+
+use glam::DVec3;
+
+use crate::geometry::{robust, Aabb, Affine, Ray};
+
+mod cone;
+mod csg;
+mod cuboid;
+mod glyph;
+mod patch;
+mod polygon;
+mod sphere;
+mod transformed;
+mod triangle;
+
+pub use cone::Cone;
+pub use csg::{Csg, CsgOp};
+pub use cuboid::Cuboid;
+pub use glyph::GlyphPrism;
+pub use patch::BicubicPatch;
+pub use polygon::Polygon;
+pub use sphere::Sphere;
+pub use transformed::Transformed;
+pub use triangle::Triangle;
+
+/// Index into the world's material table.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct MaterialId(pub u32);
+
+/// Leaf-specific numbers a shape keeps in a [`Hit`] to compute its surface later (a face index,
+/// barycentric coordinates, a prism part...). Each shape documents its own use.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LocalHit {
+    /// First integer (shape-defined).
+    pub a: u32,
+    /// Second integer (shape-defined).
+    pub b: u32,
+    /// First real (shape-defined).
+    pub u: f64,
+    /// Second real (shape-defined).
+    pub v: f64,
+}
+
+/// The cheap result of a ray query.
+#[derive(Clone, Copy)]
+pub struct Hit<'a> {
+    /// Ray parameter (units of the ray's direction; the same in object and world space).
+    pub t: f64,
+    /// Whether the ray goes from outside to inside the (possibly complemented) solid here.
+    pub entering: bool,
+    /// The surface belongs to the complement of its solid (second operand of a CSG
+    /// difference): its outward normal is reversed.
+    pub flipped: bool,
+    /// The leaf that produced the hit and computes its surface.
+    pub leaf: &'a dyn Shape,
+    /// The leaf's object-to-world transform, when it has one (transforms are flattened at
+    /// build time so that at most one lies between the world and a leaf).
+    pub xf: Option<&'a Affine>,
+    /// Leaf-specific data.
+    pub local: LocalHit,
+}
+
+impl std::fmt::Debug for Hit<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Hit")
+            .field("t", &self.t)
+            .field("entering", &self.entering)
+            .field("flipped", &self.flipped)
+            .field("local", &self.local)
+            .finish()
+    }
+}
+
+impl<'a> Hit<'a> {
+    /// A hit of `leaf` with no transform and no flip.
+    pub fn new(t: f64, entering: bool, leaf: &'a dyn Shape, local: LocalHit) -> Self {
+        Hit {
+            t,
+            entering,
+            flipped: false,
+            leaf,
+            xf: None,
+            local,
+        }
+    }
+
+    /// Full surface details in world space for the world ray that produced this hit.
+    pub fn surface(&self, world_ray: &Ray) -> SurfacePoint {
+        let (mut s, material) = match self.xf {
+            None => (self.leaf.surface(world_ray, self), self.leaf.material()),
+            Some(xf) => {
+                let local = xf.inv_ray(world_ray);
+                let s = self.leaf.surface(&local, self);
+                let p = xf.point(s.p);
+                // Error of the mapped point: the mapped local error plus the rounding of the map.
+                let lin = xf.linear;
+                let abs_lin =
+                    glam::DMat3::from_cols(lin.x_axis.abs(), lin.y_axis.abs(), lin.z_axis.abs());
+                let p_err = abs_lin * s.p_err
+                    + (abs_lin * s.p.abs() + xf.translation.abs()) * robust::gamma(4);
+                (
+                    LocalSurface {
+                        p,
+                        p_err,
+                        ng: xf.normal(s.ng),
+                        ns: xf.normal(s.ns),
+                    },
+                    self.leaf.material(),
+                )
+            }
+        };
+        if self.flipped {
+            s.ng = -s.ng;
+            s.ns = -s.ns;
+        }
+        SurfacePoint {
+            p: s.p,
+            p_err: s.p_err,
+            ng: s.ng,
+            ns: s.ns,
+            material,
+        }
+    }
+}
+
+/// Surface details in the leaf's own space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct LocalSurface {
+    /// The hit point.
+    pub p: DVec3,
+    /// Absolute error bound of `p`, per axis (see [`crate::geometry::robust`]).
+    pub p_err: DVec3,
+    /// Unit geometric normal, pointing out of the solid (for open surfaces: a fixed side).
+    pub ng: DVec3,
+    /// Unit shading normal, on the same side as `ng` (interpolated normals of triangles).
+    pub ns: DVec3,
+}
+
+/// Surface details in world space.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfacePoint {
+    /// The hit point, world units.
+    pub p: DVec3,
+    /// Absolute error bound of `p`, per axis, world units.
+    pub p_err: DVec3,
+    /// Unit geometric normal (outward).
+    pub ng: DVec3,
+    /// Unit shading normal (outward side).
+    pub ns: DVec3,
+    /// The leaf's material.
+    pub material: MaterialId,
+}
+
+/// The contract of every primitive and aggregate.
+pub trait Shape: Send + Sync {
+    /// A conservative world-space (for a leaf: its own space) bounding box.
+    fn bounds(&self) -> Aabb;
+
+    /// The nearest hit with `t` in `(t_min, t_max)`.
+    fn intersect<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit<'a>>;
+
+    /// Whether any hit lies in `(t_min, t_max)` (shadow rays). May stop at the first found.
+    fn occluded(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
+        self.intersect(ray, t_min, t_max).is_some()
+    }
+
+    /// Appends every crossing with `t` in `(t_min, t_max)`, in increasing `t` (CSG). For a
+    /// closed solid the crossings alternate entering and leaving.
+    fn intersect_all<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64, out: &mut Vec<Hit<'a>>);
+
+    /// Whether a point lies inside the solid (always false for open surfaces).
+    fn contains(&self, p: DVec3) -> bool;
+
+    /// Surface details of a hit this leaf produced; `ray` is in the leaf's own space.
+    /// Aggregates never produce hits naming themselves, so they may return anything.
+    fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface;
+
+    /// The leaf's material (aggregates: the default material, never used).
+    fn material(&self) -> MaterialId;
+
+    /// Bytes of memory owned by this shape (shared data counted by its owner).
+    fn memory_bytes(&self) -> usize;
+
+    /// Number of leaf primitives inside (1 for a leaf).
+    fn leaf_count(&self) -> usize {
+        1
+    }
+}

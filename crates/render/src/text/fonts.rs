@@ -1,0 +1,178 @@
+//! Loaded fonts and encodings, each read once per rendering, with every glyph's prepared figure
+//! built on first use and shared by all its instances.
+
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, OnceLock};
+
+use prismtext_ppf::{Encoding, Font};
+use prismtext_prism::PreparedFigure;
+
+use super::fallback;
+use super::search::SearchPaths;
+
+/// A font with lookup tables and its per-glyph figure cache.
+pub struct LoadedFont {
+    /// The font as parsed.
+    pub font: Font,
+    /// Where it was read from.
+    pub path: PathBuf,
+    by_name: HashMap<String, usize>,
+    by_unicode: HashMap<u32, usize>,
+    kerning: HashMap<(usize, usize), f64>,
+    figures: Vec<OnceLock<Result<Arc<PreparedFigure>, prismtext_prism::Error>>>,
+}
+
+impl LoadedFont {
+    /// Wraps a parsed font.
+    pub fn new(font: Font, path: PathBuf) -> Self {
+        let mut by_name = HashMap::new();
+        let mut by_unicode = HashMap::new();
+        for (i, g) in font.glyphs.iter().enumerate() {
+            // The first definition wins, as in the original (legacy fonts repeat
+            // /periodcentered).
+            by_name.entry(g.name.clone()).or_insert(i);
+            for &u in &g.unicodes {
+                by_unicode.entry(u).or_insert(i);
+            }
+        }
+        let mut kerning = HashMap::new();
+        for k in &font.kerning {
+            if let (Some(&l), Some(&r)) = (by_name.get(&k.left), by_name.get(&k.right)) {
+                kerning.entry((l, r)).or_insert(k.value);
+            }
+        }
+        let figures = (0..font.glyphs.len()).map(|_| OnceLock::new()).collect();
+        LoadedFont {
+            font,
+            path,
+            by_name,
+            by_unicode,
+            kerning,
+            figures,
+        }
+    }
+
+    /// Index of the glyph with this name.
+    pub fn glyph_by_name(&self, name: &str) -> Option<usize> {
+        self.by_name.get(name).copied()
+    }
+
+    /// Index of the glyph for a character: the font's own Unicode values, then the standard
+    /// PostScript names of the character.
+    pub fn glyph_for_char(&self, c: u32) -> Option<usize> {
+        self.by_unicode.get(&c).copied().or_else(|| {
+            fallback::names_for(c)
+                .iter()
+                .find_map(|n| self.glyph_by_name(n))
+        })
+    }
+
+    /// Kerning between two glyphs, em units (0 without a pair).
+    pub fn kerning(&self, left: usize, right: usize) -> f64 {
+        self.kerning.get(&(left, right)).copied().unwrap_or(0.0)
+    }
+
+    /// Whether the font has advance widths (converted fonts do, the 1992 fonts do not).
+    pub fn has_metrics(&self) -> bool {
+        self.font.glyphs.iter().any(|g| g.advance.is_some())
+    }
+
+    /// The prepared figure of glyph `index`, built on first use.
+    pub fn figure(&self, index: usize) -> Result<Arc<PreparedFigure>, prismtext_prism::Error> {
+        self.figures[index]
+            .get_or_init(|| {
+                PreparedFigure::new(&self.font.glyphs[index], self.font.info.fill_rule)
+                    .map(Arc::new)
+            })
+            .clone()
+    }
+
+    /// Number of figures prepared so far and their total memory, bytes.
+    pub fn prepared(&self) -> (usize, usize) {
+        self.figures
+            .iter()
+            .filter_map(|f| f.get().and_then(|r| r.as_ref().ok()))
+            .fold((0, 0), |(n, b), f| (n + 1, b + f.memory_bytes()))
+    }
+}
+
+/// Every font and encoding a scene uses, by resolved path.
+#[derive(Default)]
+pub struct FontLibrary {
+    search: SearchPaths,
+    fonts: HashMap<PathBuf, Arc<LoadedFont>>,
+    encodings: HashMap<PathBuf, Arc<Encoding>>,
+}
+
+impl FontLibrary {
+    /// An empty library searching the given places.
+    pub fn new(search: SearchPaths) -> Self {
+        FontLibrary {
+            search,
+            ..Default::default()
+        }
+    }
+
+    /// The search paths.
+    pub fn search(&self) -> &SearchPaths {
+        &self.search
+    }
+
+    /// Finds and loads a font by the name a scene gives. The error message names every place
+    /// that was tried, or the parse error.
+    pub fn font(&mut self, name: &str) -> Result<Arc<LoadedFont>, String> {
+        let path = self.search.font(name).ok_or_else(|| {
+            format!(
+                "font file '{name}' not found (looked for {})",
+                list(&self.search.tried(name, "fonts"))
+            )
+        })?;
+        self.font_at(&path)
+    }
+
+    /// Loads a font from a path.
+    pub fn font_at(&mut self, path: &Path) -> Result<Arc<LoadedFont>, String> {
+        let key = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
+        if let Some(f) = self.fonts.get(&key) {
+            return Ok(f.clone());
+        }
+        let font = prismtext_ppf::read_ppf(path).map_err(|e| e.to_string())?;
+        let f = Arc::new(LoadedFont::new(font, path.to_path_buf()));
+        self.fonts.insert(key, f.clone());
+        Ok(f)
+    }
+
+    /// Finds and loads an encoding by the name a scene gives.
+    pub fn encoding(&mut self, name: &str) -> Result<Arc<Encoding>, String> {
+        let path = self.search.encoding(name).ok_or_else(|| {
+            format!(
+                "encoding file '{name}' not found (looked for {})",
+                list(&self.search.tried(name, "encodings"))
+            )
+        })?;
+        let key = path.canonicalize().unwrap_or_else(|_| path.clone());
+        if let Some(e) = self.encodings.get(&key) {
+            return Ok(e.clone());
+        }
+        let enc = Arc::new(prismtext_ppf::read_ppe(&path).map_err(|e| e.to_string())?);
+        self.encodings.insert(key, enc.clone());
+        Ok(enc)
+    }
+
+    /// Distinct prepared figures over all fonts and their memory, bytes.
+    pub fn prepared(&self) -> (usize, usize) {
+        self.fonts
+            .values()
+            .map(|f| f.prepared())
+            .fold((0, 0), |(a, b), (c, d)| (a + c, b + d))
+    }
+}
+
+fn list(paths: &[PathBuf]) -> String {
+    paths
+        .iter()
+        .map(|p| p.display().to_string())
+        .collect::<Vec<_>>()
+        .join(", ")
+}
