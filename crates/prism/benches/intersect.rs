@@ -69,9 +69,28 @@ fn placement() -> Placement {
     .expect("placement")
 }
 
-/// Rays from random directions through random points of the instance's world box, starting
-/// outside it: every ray hits the box.
-fn workload(glyph: &prismtext_ppf::Glyph, seed: u64) -> Option<Workload> {
+/// Ray directions of a workload.
+#[derive(Clone, Copy, PartialEq, Eq, Debug)]
+enum Kind {
+    /// Uniform over the sphere.
+    Isotropic,
+    /// Within 30° of the extrusion axis (either way): text seen from the front or back, the
+    /// common case for camera rays.
+    Front,
+}
+
+impl Kind {
+    fn name(self) -> &'static str {
+        match self {
+            Kind::Isotropic => "isotropic",
+            Kind::Front => "front-30deg",
+        }
+    }
+}
+
+/// Rays through random points of the instance's world box, starting outside it (every ray hits
+/// the box), directions per `kind`.
+fn workload(glyph: &prismtext_ppf::Glyph, seed: u64, kind: Kind) -> Option<Workload> {
     let fig = Arc::new(PreparedFigure::new(glyph, FillRule::EvenOdd).ok()?);
     if fig.is_empty() {
         return None;
@@ -83,7 +102,17 @@ fn workload(glyph: &prismtext_ppf::Glyph, seed: u64) -> Option<Workload> {
     let rays = (0..RAYS_PER_GLYPH)
         .map(|_| {
             let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
-            let dir = rng.unit();
+            let dir = match kind {
+                Kind::Isotropic => rng.unit(),
+                Kind::Front => {
+                    let z = inst.placement().z_axis.normalize();
+                    let v = rng.unit();
+                    let perp = (v - z * v.dot(z)).normalize_or_zero();
+                    let theta = 30f64.to_radians() * rng.f64().sqrt();
+                    let sign = if rng.f64() < 0.5 { 1.0 } else { -1.0 };
+                    (z * sign * theta.cos() + perp * theta.sin()).normalize()
+                }
+            };
             Ray::new(target - dir * (2.0 * diag), dir)
         })
         .collect();
@@ -94,11 +123,11 @@ fn workload(glyph: &prismtext_ppf::Glyph, seed: u64) -> Option<Workload> {
     })
 }
 
-fn workloads(font: &Font) -> Vec<Workload> {
+fn workloads(font: &Font, kind: Kind) -> Vec<Workload> {
     font.glyphs
         .iter()
         .enumerate()
-        .filter_map(|(i, g)| workload(g, 1000 + i as u64))
+        .filter_map(|(i, g)| workload(g, 1000 + i as u64, kind))
         .collect()
 }
 
@@ -158,12 +187,15 @@ fn summary() {
         "size_of::<PrismInstance>() = {} bytes",
         std::mem::size_of::<PrismInstance>()
     );
-    for name in FONTS {
+    for (name, kind) in FONTS
+        .iter()
+        .flat_map(|n| [(*n, Kind::Isotropic), (*n, Kind::Front)])
+    {
         let Some(f) = font(name) else {
             println!("SKIPPED: {name} not found");
             continue;
         };
-        let ws = workloads(&f);
+        let ws = workloads(&f, kind);
         let bytes: usize = ws.iter().map(|w| w.inst.figure().memory_bytes()).sum();
         let pieces: usize = ws.iter().map(|w| w.inst.figure().piece_count()).sum();
         let elements: usize = f.glyphs.iter().map(|g| g.element_count()).sum();
@@ -179,7 +211,8 @@ fn summary() {
             ratios.push(b / a);
             if REPRESENTATIVE.contains(&w.name.as_str()) {
                 println!(
-                    "  {name} /{:<3} fast {a:7.1} ns/ray  reference {b:7.1} ns/ray  x{:.1}  ({} pieces)",
+                    "  {name} {} /{:<3} fast {a:7.1} ns/ray  reference {b:7.1} ns/ray  x{:.1}  ({} pieces)",
+                    kind.name(),
                     w.name,
                     b / a,
                     w.inst.figure().piece_count()
@@ -191,13 +224,15 @@ fn summary() {
         let mut rs = Scratch::default();
         let mut out = Vec::new();
         let mut hits = 0usize;
+        let mut cap_hits = 0usize;
         for w in &ws {
             for r in &w.rays {
                 // The same nearest-hit queries as timed above.
-                hits += w
-                    .inst
-                    .intersect_with_stats(r, 0.0, f64::INFINITY, &mut fs)
-                    .is_some() as usize;
+                let h = w.inst.intersect_with_stats(r, 0.0, f64::INFINITY, &mut fs);
+                hits += h.is_some() as usize;
+                cap_hits += h
+                    .is_some_and(|h| !matches!(h.part, prismtext_prism::HitPart::Side { .. }))
+                    as usize;
                 out.clear();
                 reference::intersect_all_with(&w.inst, r, 0.0, f64::INFINITY, &mut out, &mut rs);
             }
@@ -205,10 +240,12 @@ fn summary() {
         let ps = rs.stats;
         let rays = fs.rays as f64;
         println!(
-            "{name}: {} glyphs, {} rays/glyph ({:.0}% hit the solid); median fast {:.1} ns/ray, median reference {:.1} ns/ray, median speed-up x{:.1}",
+            "{name} {}: {} glyphs, {} rays/glyph ({:.0}% hit the solid, {:.0}% first on a cap); median fast {:.1} ns/ray, median reference {:.1} ns/ray, median speed-up x{:.1}",
+            kind.name(),
             ws.len(),
             RAYS_PER_GLYPH,
             100.0 * hits as f64 / rays,
+            100.0 * cap_hits as f64 / rays,
             median(fast),
             median(slow),
             median(ratios)
@@ -230,10 +267,11 @@ fn summary() {
         );
         let pt = fs.pieces_tested as f64;
         println!(
-            "  fast path per ray: {:.1} nodes visited ({:.1} culled by side, {:.1} by range), {:.1} pieces examined of {:.1}; of examined pieces: hull-rejected {:.1}%, resolved by range without solving {:.1}%, solved {:.1}% ({:.2} roots/ray, {:.1} iterations/root); rays rejected before the BVH {:.1}%",
-            fs.nodes_visited as f64 / rays,
-            fs.nodes_culled_side as f64 / rays,
-            fs.nodes_culled_range as f64 / rays,
+            "  fast path per ray: {:.1} runs tested ({:.1} culled by side, {:.1} by range, {:.1} sign-only), {:.1} pieces examined of {:.1}; of examined pieces: hull-rejected {:.1}%, resolved by range without solving {:.1}%, solved {:.1}% ({:.2} roots/ray, {:.1} iterations/root); rays rejected before the runs {:.1}%",
+            fs.runs_visited as f64 / rays,
+            fs.runs_culled_side as f64 / rays,
+            fs.runs_culled_range as f64 / rays,
+            fs.runs_sign_only as f64 / rays,
             pt / rays,
             pieces as f64 / ws.len() as f64,
             100.0 * fs.pieces_hull_rejected as f64 / pt,
@@ -251,8 +289,14 @@ fn benches(c: &mut Criterion) {
         println!("SKIPPED: {} not found", FONTS[0]);
         return;
     };
-    let ws = workloads(&f);
-    let mut group = c.benchmark_group(format!("intersect/{}", FONTS[0]));
+    for kind in [Kind::Isotropic, Kind::Front] {
+        bench_kind(c, &f, kind);
+    }
+}
+
+fn bench_kind(c: &mut Criterion, f: &Font, kind: Kind) {
+    let ws = workloads(f, kind);
+    let mut group = c.benchmark_group(format!("intersect/{}/{}", FONTS[0], kind.name()));
     for name in REPRESENTATIVE {
         let Some(w) = ws.iter().find(|w| w.name == name) else {
             continue;
@@ -281,11 +325,21 @@ fn benches(c: &mut Criterion) {
 /// `perf stat`), print the ray count and exit.
 fn profile_loop(which: &str) {
     let Some(f) = font(FONTS[0]) else { return };
-    let ws = workloads(&f);
+    let kind = if std::env::var("PRISM_BENCH_FRONT").is_ok() {
+        Kind::Front
+    } else {
+        Kind::Isotropic
+    };
+    let ws = workloads(&f, kind);
     let mut s = Scratch::default();
     let mut rays = 0usize;
+    let passes: Option<u32> = std::env::var("PRISM_BENCH_PASSES")
+        .ok()
+        .and_then(|v| v.parse().ok());
     let start = Instant::now();
-    while start.elapsed().as_secs_f64() < 3.0 {
+    let mut pass = 0;
+    while passes.map_or(start.elapsed().as_secs_f64() < 3.0, |p| pass < p) {
+        pass += 1;
         for w in &ws {
             if which == "fast" {
                 black_box(run_fast(w));

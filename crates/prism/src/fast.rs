@@ -100,7 +100,7 @@ pub(crate) fn intersect_local<S: Sink>(
     };
     let a = t_lo.max(t_min);
     let b = t_hi.min(t_max);
-    if a >= b || a.is_nan() || b.is_nan() || fig.nodes.is_empty() {
+    if a >= b || a.is_nan() || b.is_nan() || fig.runs.is_empty() {
         sink.count(|s| s.rays_rejected_early += 1);
         return;
     }

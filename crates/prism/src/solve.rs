@@ -37,9 +37,9 @@ impl Cubic {
 
 /// Stop right after a Newton step that moved the parameter by less than this. Parameters live in
 /// [0, 1] (relative to the piece). Newton's error after a step is about `|f''/2f'|·step²`, so
-/// after a step below 1e-9 the remaining error is ~1e-18 times a factor that only becomes large
+/// after a step below 1e-7 the remaining error is ~1e-14 times a factor that only becomes large
 /// for nearly tangent crossings (whose ray distance is ill-conditioned anyway).
-const STEP_TOL: f64 = 1e-9;
+const STEP_TOL: f64 = 1e-7;
 /// Bracket halvings cap the work even when Newton misbehaves.
 const MAX_ITERS: u32 = 80;
 

@@ -12,16 +12,19 @@ pub struct FastStats {
     pub rays_rejected_early: u64,
     /// Rays whose projection is a single point (parallel to the extrusion): point-in-figure.
     pub rays_point_projection: u64,
-    /// BVH nodes visited.
-    pub nodes_visited: u64,
-    /// Visited nodes whose box lies on one side of the projected line.
-    pub nodes_culled_side: u64,
-    /// Visited nodes whose box lies entirely past the needed part of the line.
-    pub nodes_culled_range: u64,
-    /// Monotone pieces examined in leaves.
+    /// Runs (boxes of up to 8 consecutive pieces) tested.
+    pub runs_visited: u64,
+    /// Runs whose box lies on one side of the projected line.
+    pub runs_culled_side: u64,
+    /// Runs whose box lies entirely past the needed part of the line.
+    pub runs_culled_range: u64,
+    /// Runs whose box lies entirely before the needed part: net sign from two vertices.
+    pub runs_sign_only: u64,
+    /// Monotone pieces examined one by one (in runs that straddle the line and the stretch).
     pub pieces_tested: u64,
     /// Pieces rejected because the end points and (cubics) the Bernstein control values all lie
-    /// on one side of the line: the convex-hull rejection.
+    /// on one side of the line: the convex-hull rejection (for cubics first in its cheap form,
+    /// end values beyond the control points' distance from the chord).
     pub pieces_hull_rejected: u64,
     /// Pieces whose crossing lies outside the needed part of the line: counted by sign only or
     /// skipped, without solving.
@@ -43,9 +46,10 @@ impl FastStats {
         self.rays += o.rays;
         self.rays_rejected_early += o.rays_rejected_early;
         self.rays_point_projection += o.rays_point_projection;
-        self.nodes_visited += o.nodes_visited;
-        self.nodes_culled_side += o.nodes_culled_side;
-        self.nodes_culled_range += o.nodes_culled_range;
+        self.runs_visited += o.runs_visited;
+        self.runs_culled_side += o.runs_culled_side;
+        self.runs_culled_range += o.runs_culled_range;
+        self.runs_sign_only += o.runs_sign_only;
         self.pieces_tested += o.pieces_tested;
         self.pieces_hull_rejected += o.pieces_hull_rejected;
         self.pieces_range_resolved += o.pieces_range_resolved;

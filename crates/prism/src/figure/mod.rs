@@ -1,9 +1,9 @@
 //! The prepared figure: a glyph outline made ready for fast ray queries, built once per glyph
 //! and shared by every instance through `Arc`.
 
-mod bvh;
 mod piece;
 pub(crate) mod query;
+mod runs;
 
 use kurbo::{CubicBez, ParamCurve, ParamCurveDeriv, Point, Rect, Vec2};
 use prismtext_ppf::{Element, FillRule, Glyph, Segment};
@@ -17,10 +17,16 @@ pub struct PreparedFigure {
     bounds: Rect,
     /// The original elements resolved to segments, per contour (for normals and the reference).
     segments: Vec<Vec<Segment>>,
-    /// Monotone pieces in BVH leaf order.
+    /// Monotone pieces in contour order.
     pub(crate) pieces: Vec<piece::Piece>,
-    /// BVH over `pieces`, root first (empty for an empty figure).
-    pub(crate) nodes: Vec<bvh::Node>,
+    /// Runs of consecutive pieces with their boxes (the acceleration structure).
+    pub(crate) runs: Vec<runs::Run>,
+    /// Vertex chains of the runs (shared end points of consecutive pieces).
+    pub(crate) verts: Vec<Point>,
+    /// Box of all pieces (em); meaningless when there are none.
+    pub(crate) piece_lo: Point,
+    /// See `piece_lo`.
+    pub(crate) piece_hi: Point,
 }
 
 impl PreparedFigure {
@@ -65,13 +71,28 @@ impl PreparedFigure {
         if pieces.len() > u32::MAX as usize / 2 {
             return Err(Error::FigureTooLarge { what: "pieces" });
         }
-        let (nodes, pieces) = bvh::build(pieces);
+        let (runs, verts) = runs::build(&pieces);
+        let piece_lo = Point::new(
+            runs.iter().map(|r| r.lo.x).fold(f64::INFINITY, f64::min),
+            runs.iter().map(|r| r.lo.y).fold(f64::INFINITY, f64::min),
+        );
+        let piece_hi = Point::new(
+            runs.iter()
+                .map(|r| r.hi.x)
+                .fold(f64::NEG_INFINITY, f64::max),
+            runs.iter()
+                .map(|r| r.hi.y)
+                .fold(f64::NEG_INFINITY, f64::max),
+        );
         Ok(PreparedFigure {
             fill,
             bounds,
             segments,
             pieces,
-            nodes,
+            runs,
+            verts,
+            piece_lo,
+            piece_hi,
         })
     }
 
@@ -152,7 +173,8 @@ impl PreparedFigure {
                 .map(|s| s.capacity() * std::mem::size_of::<Segment>())
                 .sum::<usize>()
             + self.pieces.capacity() * std::mem::size_of::<piece::Piece>()
-            + self.nodes.capacity() * std::mem::size_of::<bvh::Node>()
+            + self.runs.capacity() * std::mem::size_of::<runs::Run>()
+            + self.verts.capacity() * std::mem::size_of::<Point>()
     }
 
     /// Exact `(min, max)` of `dir · p` over the outline (em units times |dir|); `(0, 0)` for an

@@ -21,6 +21,10 @@ pub(crate) struct Piece {
     pub element: u32,
     /// Whether this is a cubic (else a straight segment).
     pub cubic: bool,
+    /// Largest distance of a control point from the chord, times √2 (the largest |e| of a query
+    /// line) with a little margin: if both end values of `h` exceed it in magnitude with one
+    /// sign, the control values have that sign too (a cheap convex-hull rejection).
+    pub hull_margin: f64,
 }
 
 impl Piece {
@@ -68,6 +72,7 @@ pub(crate) fn split_segment(seg: &Segment, contour: u32, element: u32, out: &mut
                     contour,
                     element,
                     cubic: false,
+                    hull_margin: 0.0,
                 });
             }
         }
@@ -139,10 +144,27 @@ fn split_cubic(c: &CubicBez, contour: u32, element: u32, out: &mut Vec<Piece>) {
             contour,
             element,
             cubic: true,
+            hull_margin: hull_margin(&sub),
         });
         s_prev = s_next;
         prev_flags = (fx, fy);
     }
+}
+
+/// √2 · max distance of the control points from the chord segment, padded by 1e-9 relative.
+fn hull_margin(c: &CubicBez) -> f64 {
+    let dist = |p: Point| {
+        let d = c.p3 - c.p0;
+        let len2 = d.hypot2();
+        let s = if len2 > 0.0 {
+            ((p - c.p0).dot(d) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        (c.p0 + d * s - p).hypot()
+    };
+    let dev = dist(c.p1).max(dist(c.p2));
+    dev * std::f64::consts::SQRT_2 * (1.0 + 1e-9) + 1e-300
 }
 
 /// Roots in (0, 1) of the Bernstein quadratic `a (1-s)² + 2 b s (1-s) + c s²`.

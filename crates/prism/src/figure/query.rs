@@ -15,7 +15,6 @@
 
 use kurbo::{Point, Vec2};
 
-use super::bvh::Node;
 use super::piece::Piece;
 use super::PreparedFigure;
 use crate::solve::{bracketed_root, quadratic_roots, Cubic};
@@ -143,10 +142,10 @@ impl PreparedFigure {
     /// Whether the needed stretch can touch the figure, and the figure's extent along the line.
     #[inline]
     pub(crate) fn reach(&self, line: &Line) -> Reach {
-        let Some(root) = self.nodes.first() else {
+        if self.runs.is_empty() {
             return Reach::Miss;
-        };
-        let (h_min, h_max, g_min, g_max) = line.box_extremes(root.lo, root.hi);
+        }
+        let (h_min, h_max, g_min, g_max) = line.box_extremes(self.piece_lo, self.piece_hi);
         if h_max < 0.0 || h_min >= 0.0 || g_max <= line.g_a || g_min >= line.g_b {
             return Reach::Miss;
         }
@@ -161,91 +160,74 @@ impl PreparedFigure {
         out: &mut C,
         sink: &mut S,
     ) -> i32 {
-        let nodes: &[Node] = &self.nodes;
-        if nodes.is_empty() {
-            return 0;
-        }
         let mut w0 = 0;
-        let mut stack = [0u32; 64];
-        let mut sp = 1usize;
-        while sp > 0 {
-            sp -= 1;
-            let node = &nodes[stack[sp] as usize];
-            sink.count(|s| s.nodes_visited += 1);
-            let (h_min, h_max, g_min, _) = line.box_extremes(node.lo, node.hi);
+        let verts: &[Point] = &self.verts;
+        for run in &self.runs {
+            sink.count(|s| s.runs_visited += 1);
+            let (h_min, h_max, g_min, g_max) = line.box_extremes(run.lo, run.hi);
             if h_max < 0.0 || h_min >= 0.0 {
-                sink.count(|s| s.nodes_culled_side += 1);
+                sink.count(|s| s.runs_culled_side += 1);
                 continue;
             }
             if g_min >= line.g_b {
-                sink.count(|s| s.nodes_culled_range += 1);
+                sink.count(|s| s.runs_culled_range += 1);
                 continue;
             }
-            if node.count == 0 {
-                let me = stack[sp];
-                stack[sp] = node.index;
-                stack[sp + 1] = me + 1;
-                sp += 2;
-                if sp + 2 > stack.len() {
-                    // Never for glyph-sized trees (depth ~ log2 of the piece count); stay
-                    // correct regardless by finishing this subtree piece by piece.
-                    sp -= 2;
-                    let (a, b) = subtree_piece_range(nodes, me as usize);
-                    for i in a..b {
-                        w0 += piece_crossings(&self.pieces[i], i as u32, line, out, sink);
-                    }
+            let v0 = run.vertex as usize;
+            let n = run.count as usize;
+            if g_max <= line.g_a {
+                // Every crossing of the run lies before the stretch: the nets telescope.
+                sink.count(|s| s.runs_sign_only += 1);
+                let first = line.h(verts[v0]) >= 0.0;
+                let last = line.h(verts[v0 + n]) >= 0.0;
+                w0 += first as i32 - last as i32;
+                continue;
+            }
+            let first = run.first as usize;
+            let pieces = &self.pieces[first..first + n];
+            let chain = &verts[v0 + 1..v0 + n + 1];
+            let mut h_prev = line.h(verts[v0]);
+            for (k, (pc, &v)) in pieces.iter().zip(chain).enumerate() {
+                let h_next = line.h(v);
+                // The common case inline: same class at both ends and (cubics) both ends
+                // farther from the line than the control points are from the chord.
+                let same = (h_prev >= 0.0) == (h_next >= 0.0);
+                if same
+                    && (!pc.cubic
+                        || (h_prev.abs() > pc.hull_margin && h_next.abs() > pc.hull_margin))
+                {
+                    sink.count(|s| {
+                        s.pieces_tested += 1;
+                        s.pieces_hull_rejected += 1;
+                    });
+                } else {
+                    w0 += piece_crossings(pc, (first + k) as u32, h_prev, h_next, line, out, sink);
                 }
-                continue;
-            }
-            let first = node.index as usize;
-            for i in first..first + node.count as usize {
-                w0 += piece_crossings(&self.pieces[i], i as u32, line, out, sink);
+                h_prev = h_next;
             }
         }
         w0
     }
 }
 
-/// The contiguous run of pieces under a node.
-fn subtree_piece_range(nodes: &[Node], i: usize) -> (usize, usize) {
-    let mut lo = usize::MAX;
-    let mut hi = 0;
-    let mut stack = vec![i];
-    while let Some(j) = stack.pop() {
-        let n = &nodes[j];
-        if n.count > 0 {
-            lo = lo.min(n.index as usize);
-            hi = hi.max((n.index + n.count) as usize);
-        } else {
-            stack.push(j + 1);
-            stack.push(n.index as usize);
-        }
-    }
-    (lo, hi)
-}
-
-/// Net winding contribution before `g_a` of one piece; crossings inside the stretch are pushed.
-#[inline(always)]
+/// Net winding contribution before `g_a` of one piece whose end values of `h` are `h0`, `h3`;
+/// crossings inside the stretch are pushed. Kept out of line: the caller filters the common
+/// rejections, and a small loop body matters more than the call.
+#[inline(never)]
 fn piece_crossings<S: Sink, C: CrossingSink>(
     pc: &Piece,
     index: u32,
+    h0: f64,
+    h3: f64,
     line: &mut Line,
     out: &mut C,
     sink: &mut S,
 ) -> i32 {
     sink.count(|s| s.pieces_tested += 1);
-    let h0 = line.h(pc.p[0]);
-    let h3 = line.h(pc.p[3]);
     let c0 = h0 >= 0.0;
     let c3 = h3 >= 0.0;
     // Net sign when the classes of the ends differ: above -> below is +1.
-    let net = if c0 == c3 {
-        0
-    } else if c0 {
-        1
-    } else {
-        -1
-    };
+    let net = c0 as i32 - c3 as i32;
     if !pc.cubic {
         if net == 0 {
             sink.count(|s| s.pieces_hull_rejected += 1);
@@ -268,6 +250,11 @@ fn piece_crossings<S: Sink, C: CrossingSink>(
         let s = h0 / (h0 - h3);
         let g = g0 + (g3 - g0) * s;
         return place(g, s, index, net, line, out);
+    }
+    if net == 0 && h0.abs().min(h3.abs()) > pc.hull_margin {
+        // Cheap hull rejection: the control points are within hull_margin of the chord.
+        sink.count(|s| s.pieces_hull_rejected += 1);
+        return 0;
     }
     let (_, _, g_min, g_max) = line.box_extremes(pc.lo(), pc.hi());
     if g_max <= line.g_a {
