@@ -9,7 +9,7 @@
 use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
 
-use crate::figure::query::{Crossing, CrossingSink, Line, Reach, Shrink};
+use crate::figure::query::{Crossing, CrossingSink, Deferred, Line, Reach, Shrink};
 use crate::stats::Sink;
 use crate::{Hit, HitPart, PreparedFigure, Ray};
 
@@ -77,6 +77,11 @@ pub(crate) fn intersect_local<S: Sink>(
 ) {
     let (o, d) = (local.origin, local.dir);
     sink.count(|s| s.rays += 1);
+    if !(o.is_finite() && d.is_finite()) {
+        // NaN or infinite input: no meaningful crossing (and no panic further down).
+        sink.count(|s| s.rays_rejected_early += 1);
+        return;
+    }
     // Step 1: the cap planes w = 0 and w = 1.
     let (t_lo, t_hi, lo_part, hi_part) = if d.z != 0.0 {
         let t0 = -o.z / d.z;
@@ -151,19 +156,33 @@ pub(crate) fn intersect_local<S: Sink>(
     // The winding at g_a needs every crossing on one side of it: take the shorter side.
     let forward = line.g_a - g_min <= g_max - line.g_b;
     let mut buf = CrossBuf::default();
-    let mut w = collect(fig, &line, forward, nearest, &mut buf, sink);
+    let mut deferred = Deferred {
+        enabled: nearest && start_cap,
+        ..Deferred::default()
+    };
+    let mut run_line = directed(&line, forward, nearest);
+    let mut w_raw = fig.line_query(&mut run_line, &mut buf, &mut deferred, sink);
     let fill = fig.fill_rule();
-    let mut inside = fill.is_inside(w);
-    if inside
-        && start_cap
-        && !emit(Hit {
-            t: t_lo,
-            entering: true,
-            part: lo_part,
-        })
-    {
-        return;
+    if start_cap {
+        // Inside at the entry cap? Then that is the nearest hit, whatever lies beyond.
+        let w_start = if forward {
+            w_raw
+        } else {
+            w_raw + buf.as_mut_slice().iter().map(|c| c.sign).sum::<i32>() + deferred.net
+        };
+        if fill.is_inside(w_start)
+            && !emit(Hit {
+                t: t_lo,
+                entering: true,
+                part: lo_part,
+            })
+        {
+            return;
+        }
     }
+    w_raw += fig.solve_deferred(&mut run_line, &deferred, &mut buf, sink);
+    let mut w = to_forward(w_raw, forward, &mut buf);
+    let mut inside = fill.is_inside(w);
     if nearest && !buf.as_mut_slice().is_empty() {
         // Only the first group of crossings is complete: it must flip the state, or we redo.
         let xs = buf.as_mut_slice();
@@ -173,7 +192,9 @@ pub(crate) fn intersect_local<S: Sink>(
             return;
         }
         buf = CrossBuf::default();
-        w = collect(fig, &line, forward, false, &mut buf, sink);
+        let mut full = directed(&line, forward, false);
+        let w_raw = fig.line_query(&mut full, &mut buf, &mut Deferred::default(), sink);
+        w = to_forward(w_raw, forward, &mut buf);
         inside = fill.is_inside(w);
     }
     // Step 4: sort by distance.
@@ -199,37 +220,41 @@ pub(crate) fn intersect_local<S: Sink>(
     }
 }
 
-/// Runs the line query (forward, or on the reversed line) and returns the winding just after
-/// `g_a`, with the crossings in the stretch in `buf` expressed along the forward line.
+/// The query line: forward, or reversed (then its stretch is `(-g_b, -g_a)`), with shrinking for
+/// nearest-hit queries.
 #[inline]
-fn collect<S: Sink>(
-    fig: &PreparedFigure,
-    line: &Line,
-    forward: bool,
-    nearest: bool,
-    buf: &mut CrossBuf,
-    sink: &mut S,
-) -> i32 {
+fn directed(line: &Line, forward: bool, nearest: bool) -> Line {
     if forward {
-        let mut l = *line;
-        l.shrink = if nearest { Shrink::Lower } else { Shrink::Off };
-        fig.line_query(&mut l, buf, sink)
+        Line {
+            shrink: if nearest { Shrink::Lower } else { Shrink::Off },
+            ..*line
+        }
     } else {
-        let mut l = Line {
+        Line {
             o: line.o,
             e: -line.e,
             g_a: -line.g_b,
             g_b: -line.g_a,
             shrink: if nearest { Shrink::Raise } else { Shrink::Off },
-        };
-        let mut w = fig.line_query(&mut l, buf, sink);
-        for c in buf.as_mut_slice().iter_mut() {
-            w += c.sign;
-            c.sign = -c.sign;
-            c.g = -c.g;
         }
-        w
     }
+}
+
+/// The winding just after `g_a` along the forward line, with the crossings expressed along it.
+/// A reversed query returned the winding at `g_b`; adding its crossings' signs walks back to
+/// `g_a`.
+#[inline]
+fn to_forward(w_raw: i32, forward: bool, buf: &mut CrossBuf) -> i32 {
+    if forward {
+        return w_raw;
+    }
+    let mut w = w_raw;
+    for c in buf.as_mut_slice().iter_mut() {
+        w += c.sign;
+        c.sign = -c.sign;
+        c.g = -c.g;
+    }
+    w
 }
 
 /// Applies the group of equal-position crossings starting at `i`; returns the index after it

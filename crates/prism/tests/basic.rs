@@ -75,3 +75,76 @@ fn ring_even_odd_counter_is_empty() {
     ));
     assert!(inst.figure().contains_2d(kurbo::Point::new(0.1, 0.5)));
 }
+
+#[test]
+fn bad_rays_do_not_panic() {
+    let inst = instance(&ring_glyph(), FillRule::NonZero, simple_placement(1.0, 1.0));
+    for ray in [
+        Ray::new(DVec3::new(f64::NAN, 0.5, 0.5), DVec3::X),
+        Ray::new(
+            DVec3::new(0.5, 0.5, 0.5),
+            DVec3::new(f64::INFINITY, 0.0, 0.0),
+        ),
+        Ray::new(DVec3::new(0.5, 0.5, 0.5), DVec3::ZERO),
+        Ray::new(
+            DVec3::new(1e308, -1e308, 0.5),
+            DVec3::new(-1e308, 1e308, 0.0),
+        ),
+    ] {
+        let mut v = Vec::new();
+        inst.intersect_all(&ray, f64::NEG_INFINITY, f64::INFINITY, &mut v);
+        let _ = inst.intersect(&ray, 0.0, f64::INFINITY);
+        let _ = prismtext_prism::reference::intersect(&inst, &ray, 0.0, 1.0);
+    }
+    assert!(!inst.contains(DVec3::new(f64::NAN, 0.0, 0.0)));
+}
+
+#[test]
+fn bad_placements_and_figures_are_errors() {
+    use prismtext_prism::{Error, Placement, PreparedFigure};
+    let p = Placement::from_text(DVec3::ZERO, DVec3::X, DVec3::X, DVec3::Z, 1.0, 1.0, 1.0);
+    assert!(matches!(p, Err(Error::DependentAxes { .. })));
+    let p = Placement::from_text(DVec3::ZERO, DVec3::ZERO, DVec3::Y, DVec3::Z, 1.0, 1.0, 1.0);
+    assert!(matches!(p, Err(Error::ZeroDirection { .. })));
+    let p = Placement::from_text(
+        DVec3::ZERO,
+        DVec3::X,
+        DVec3::Y,
+        DVec3::Z,
+        f64::NAN,
+        1.0,
+        1.0,
+    );
+    assert!(matches!(p, Err(Error::NonFinitePlacement { .. })));
+    let p = Placement::from_text(DVec3::ZERO, DVec3::X, DVec3::Y, DVec3::Z, 1.0, 1.0, 0.0);
+    assert!(matches!(p, Err(Error::DependentAxes { .. })));
+    let mut g = square_glyph();
+    g.contours[0].elements[1] = prismtext_ppf::Element::Line {
+        start: kurbo::Point::new(f64::INFINITY, 0.0),
+    };
+    assert!(matches!(
+        PreparedFigure::new(&g, FillRule::EvenOdd),
+        Err(Error::NonFiniteFigure {
+            contour: 0,
+            element: 1
+        })
+    ));
+    // An empty glyph is an empty figure with no surface.
+    let empty = PreparedFigure::new(
+        &prismtext_ppf::Glyph::new("space", vec![]),
+        FillRule::EvenOdd,
+    )
+    .unwrap();
+    assert!(empty.is_empty());
+    let inst =
+        prismtext_prism::PrismInstance::new(std::sync::Arc::new(empty), simple_placement(1.0, 1.0))
+            .unwrap();
+    assert!(inst.bounds().is_empty());
+    assert!(inst
+        .intersect(
+            &Ray::new(DVec3::new(0.5, 0.5, -1.0), DVec3::Z),
+            0.0,
+            f64::INFINITY
+        )
+        .is_none());
+}

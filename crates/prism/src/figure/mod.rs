@@ -155,7 +155,12 @@ impl PreparedFigure {
             return 0;
         }
         let mut none = NoCrossings;
-        self.line_query(&mut line, &mut none, &mut ())
+        self.line_query(
+            &mut line,
+            &mut none,
+            &mut query::Deferred::default(),
+            &mut (),
+        )
     }
 
     /// Number of monotone pieces the outline was split into.
