@@ -9,7 +9,7 @@
 use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
 
-use crate::figure::query::{Crossing, CrossingSink, Deferred, Line, Reach, Shrink};
+use crate::figure::query::{Crossing, CrossingSink, Line, Reach, Shrink};
 use crate::stats::Sink;
 use crate::{Hit, HitPart, PreparedFigure, Ray};
 
@@ -156,33 +156,22 @@ pub(crate) fn intersect_local<S: Sink>(
     // The winding at g_a needs every crossing on one side of it: take the shorter side.
     let forward = line.g_a - g_min <= g_max - line.g_b;
     let mut buf = CrossBuf::default();
-    let mut deferred = Deferred {
-        enabled: nearest && start_cap,
-        ..Deferred::default()
-    };
     let mut run_line = directed(&line, forward, nearest);
-    let mut w_raw = fig.line_query(&mut run_line, &mut buf, &mut deferred, sink);
+    let w_raw = fig.line_query(&mut run_line, &mut buf, sink);
     let fill = fig.fill_rule();
-    if start_cap {
-        // Inside at the entry cap? Then that is the nearest hit, whatever lies beyond.
-        let w_start = if forward {
-            w_raw
-        } else {
-            w_raw + buf.as_mut_slice().iter().map(|c| c.sign).sum::<i32>() + deferred.net
-        };
-        if fill.is_inside(w_start)
-            && !emit(Hit {
-                t: t_lo,
-                entering: true,
-                part: lo_part,
-            })
-        {
-            return;
-        }
-    }
-    w_raw += fig.solve_deferred(&mut run_line, &deferred, &mut buf, sink);
     let mut w = to_forward(w_raw, forward, &mut buf);
     let mut inside = fill.is_inside(w);
+    // Inside at the entry cap: that is the first hit, whatever lies beyond.
+    if inside
+        && start_cap
+        && !emit(Hit {
+            t: t_lo,
+            entering: true,
+            part: lo_part,
+        })
+    {
+        return;
+    }
     if nearest && !buf.as_mut_slice().is_empty() {
         // Only the first group of crossings is complete: it must flip the state, or we redo.
         let xs = buf.as_mut_slice();
@@ -193,7 +182,7 @@ pub(crate) fn intersect_local<S: Sink>(
         }
         buf = CrossBuf::default();
         let mut full = directed(&line, forward, false);
-        let w_raw = fig.line_query(&mut full, &mut buf, &mut Deferred::default(), sink);
+        let w_raw = fig.line_query(&mut full, &mut buf, sink);
         w = to_forward(w_raw, forward, &mut buf);
         inside = fill.is_inside(w);
     }

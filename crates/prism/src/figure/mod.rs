@@ -155,12 +155,7 @@ impl PreparedFigure {
             return 0;
         }
         let mut none = NoCrossings;
-        self.line_query(
-            &mut line,
-            &mut none,
-            &mut query::Deferred::default(),
-            &mut (),
-        )
+        self.line_query(&mut line, &mut none, &mut ())
     }
 
     /// Number of monotone pieces the outline was split into.

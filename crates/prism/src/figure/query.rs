@@ -13,7 +13,6 @@
 //! `(g_a, g_b)`. Pieces before `g_a` only contribute their net sign (end-point classes, no
 //! solve); pieces past `g_b` are skipped.
 
-use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
 
 use super::piece::Piece;
@@ -103,18 +102,6 @@ impl Line {
         ));
         (h_min, h_max, g_min, g_max)
     }
-
-    /// `(min, max)` of the computed `g` over a piece's tight box.
-    #[inline(always)]
-    fn g_range(&self, pc: &Piece) -> (f64, f64) {
-        if pc.cubic {
-            let (_, _, lo, hi) = self.box_extremes(pc.lo(), pc.hi());
-            (lo, hi)
-        } else {
-            let (g0, g3) = (self.g(pc.p[0]), self.g(pc.p[3]));
-            (g0.min(g3), g0.max(g3))
-        }
-    }
 }
 
 /// One crossing in the needed stretch.
@@ -141,19 +128,6 @@ impl CrossingSink for Vec<Crossing> {
     fn push(&mut self, c: Crossing) {
         Vec::push(self, c);
     }
-}
-
-/// Pieces whose crossings all lie strictly inside the stretch, set aside unsolved by a
-/// nearest-hit query that may end at the entry cap (then their positions are never needed,
-/// only their net sign).
-#[derive(Default)]
-pub(crate) struct Deferred {
-    /// Whether pieces may be deferred at all.
-    pub enabled: bool,
-    /// `(piece, h at its start, h at its end)`.
-    pub items: ArrayVec<(u32, f64, f64), 16>,
-    /// Sum of the deferred pieces' net signs.
-    pub net: i32,
 }
 
 /// Outcome of examining the whole figure's box against the line.
@@ -184,7 +158,6 @@ impl PreparedFigure {
         &self,
         line: &mut Line,
         out: &mut C,
-        deferred: &mut Deferred,
         sink: &mut S,
     ) -> i32 {
         let mut w0 = 0;
@@ -212,33 +185,24 @@ impl PreparedFigure {
             }
             let first = run.first as usize;
             let pieces = &self.pieces[first..first + n];
-            let chain = &verts[v0 + 1..v0 + n + 1];
-            let mut h_prev = line.h(verts[v0]);
-            for (k, (pc, &v)) in pieces.iter().zip(chain).enumerate() {
-                let h_next = line.h(v);
+            let chain = &verts[v0..v0 + n + 1];
+            let mut h_prev = line.h(chain[0]);
+            for (k, pc) in pieces.iter().enumerate() {
+                let h_next = line.h(chain[k + 1]);
                 // The common case inline: same class at both ends and (cubics) both ends
                 // farther from the line than the control points are from the chord.
                 let same = (h_prev >= 0.0) == (h_next >= 0.0);
-                if same
-                    && (!pc.cubic
-                        || (h_prev.abs() > pc.hull_margin && h_next.abs() > pc.hull_margin))
+                if !same
+                    || (pc.cubic
+                        && (h_prev.abs() <= pc.hull_margin || h_next.abs() <= pc.hull_margin))
                 {
+                    let index = (first + k) as u32;
+                    w0 += piece_crossings(pc, index, h_prev, h_next, line, out, sink);
+                } else {
                     sink.count(|s| {
                         s.pieces_tested += 1;
                         s.pieces_hull_rejected += 1;
                     });
-                } else {
-                    let index = (first + k) as u32;
-                    if deferred.enabled && !deferred.items.is_full() {
-                        let (lo, hi) = line.g_range(pc);
-                        if lo > line.g_a && hi < line.g_b {
-                            deferred.items.push((index, h_prev, h_next));
-                            deferred.net += (h_prev >= 0.0) as i32 - (h_next >= 0.0) as i32;
-                            h_prev = h_next;
-                            continue;
-                        }
-                    }
-                    w0 += piece_crossings(pc, index, h_prev, h_next, line, out, sink);
                 }
                 h_prev = h_next;
             }
@@ -247,28 +211,9 @@ impl PreparedFigure {
     }
 }
 
-impl PreparedFigure {
-    /// Solves the deferred pieces; returns their crossings' contribution to the winding at
-    /// `g_a` (crossings that fell at or before it after all).
-    pub(crate) fn solve_deferred<S: Sink, C: CrossingSink>(
-        &self,
-        line: &mut Line,
-        deferred: &Deferred,
-        out: &mut C,
-        sink: &mut S,
-    ) -> i32 {
-        let mut w = 0;
-        for &(i, h0, h3) in &deferred.items {
-            w += piece_crossings(&self.pieces[i as usize], i, h0, h3, line, out, sink);
-        }
-        w
-    }
-}
-
 /// Net winding contribution before `g_a` of one piece whose end values of `h` are `h0`, `h3`;
-/// crossings inside the stretch are pushed. Kept out of line: the caller filters the common
-/// rejections, and a small loop body matters more than the call.
-#[inline(never)]
+/// crossings inside the stretch are pushed.
+#[inline(always)]
 fn piece_crossings<S: Sink, C: CrossingSink>(
     pc: &Piece,
     index: u32,
@@ -304,7 +249,7 @@ fn piece_crossings<S: Sink, C: CrossingSink>(
         });
         let s = h0 / (h0 - h3);
         // Clamped to the piece's own range: a crossing is never placed outside its piece's
-        // box by rounding, so decisions taken from boxes (sign only, skip, defer) and from
+        // box by rounding, so decisions taken from boxes (sign only, skip) and from
         // positions always agree.
         let g = (g0 + (g3 - g0) * s).clamp(g0.min(g3), g0.max(g3));
         return place(g, s, index, net, line, out);
