@@ -47,6 +47,26 @@ pub(crate) struct Line {
     pub shrink: Shrink,
 }
 
+/// Minimum of two numbers that are never NaN here (plain compare: cheaper than `f64::min`).
+#[inline(always)]
+fn fmin(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// Maximum of two numbers that are never NaN here.
+#[inline(always)]
+fn fmax(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
 /// The next float above `x` (`f64::next_up`, which needs a newer toolchain than ours).
 #[inline]
 fn next_up(x: f64) -> f64 {
@@ -228,18 +248,24 @@ fn piece_crossings<S: Sink, C: CrossingSink>(
     let c3 = h3 >= 0.0;
     // Net sign when the classes of the ends differ: above -> below is +1.
     let net = c0 as i32 - c3 as i32;
+    // Range of the computed g over the piece's box (equal, bit for bit, to the values at the
+    // box corners: each term is monotone in its coordinate).
+    let gx0 = line.e.x * (pc.p[0].x - line.o.x);
+    let gx3 = line.e.x * (pc.p[3].x - line.o.x);
+    let gy0 = line.e.y * (pc.p[0].y - line.o.y);
+    let gy3 = line.e.y * (pc.p[3].y - line.o.y);
     if !pc.cubic {
         if net == 0 {
             sink.count(|s| s.pieces_hull_rejected += 1);
             return 0;
         }
-        let g0 = line.g(pc.p[0]);
-        let g3 = line.g(pc.p[3]);
-        if g0.max(g3) <= line.g_a {
+        let (g0, g3) = (gx0 + gy0, gx3 + gy3);
+        let (lo, hi) = (fmin(g0, g3), fmax(g0, g3));
+        if hi <= line.g_a {
             sink.count(|s| s.pieces_range_resolved += 1);
             return net;
         }
-        if g0.min(g3) >= line.g_b {
+        if lo >= line.g_b {
             sink.count(|s| s.pieces_range_resolved += 1);
             return 0;
         }
@@ -251,15 +277,26 @@ fn piece_crossings<S: Sink, C: CrossingSink>(
         // Clamped to the piece's own range: a crossing is never placed outside its piece's
         // box by rounding, so decisions taken from boxes (sign only, skip) and from
         // positions always agree.
-        let g = (g0 + (g3 - g0) * s).clamp(g0.min(g3), g0.max(g3));
+        let g = fmax(lo, fmin(hi, g0 + (g3 - g0) * s));
         return place(g, s, index, net, line, out);
     }
-    if net == 0 && h0.abs().min(h3.abs()) > pc.hull_margin {
-        // Cheap hull rejection: the control points are within hull_margin of the chord.
-        sink.count(|s| s.pieces_hull_rejected += 1);
-        return 0;
+    let mut h1 = 0.0;
+    let mut h2 = 0.0;
+    if net == 0 {
+        if fmin(h0.abs(), h3.abs()) > pc.hull_margin {
+            // Cheap hull rejection: the control points are within hull_margin of the chord.
+            sink.count(|s| s.pieces_hull_rejected += 1);
+            return 0;
+        }
+        h1 = line.h(pc.p[1]);
+        h2 = line.h(pc.p[2]);
+        if (h1 >= 0.0) == c0 && (h2 >= 0.0) == c0 {
+            sink.count(|s| s.pieces_hull_rejected += 1);
+            return 0;
+        }
     }
-    let (_, _, g_min, g_max) = line.box_extremes(pc.lo(), pc.hi());
+    let g_min = fmin(gx0, gx3) + fmin(gy0, gy3);
+    let g_max = fmax(gx0, gx3) + fmax(gy0, gy3);
     if g_max <= line.g_a {
         sink.count(|s| s.pieces_range_resolved += 1);
         return net;
@@ -268,11 +305,9 @@ fn piece_crossings<S: Sink, C: CrossingSink>(
         sink.count(|s| s.pieces_range_resolved += 1);
         return 0;
     }
-    let h1 = line.h(pc.p[1]);
-    let h2 = line.h(pc.p[2]);
-    if net == 0 && (h1 >= 0.0) == c0 && (h2 >= 0.0) == c0 {
-        sink.count(|s| s.pieces_hull_rejected += 1);
-        return 0;
+    if net != 0 {
+        h1 = line.h(pc.p[1]);
+        h2 = line.h(pc.p[2]);
     }
     sink.count(|s| s.pieces_solved += 1);
     let f = Cubic::from_bernstein([h0, h1, h2, h3]);
@@ -307,7 +342,7 @@ fn piece_crossings<S: Sink, C: CrossingSink>(
             st.roots += 1;
             st.solver_iterations += iters as u64;
         });
-        let g = line.g(pc.eval(s)).clamp(g_min, g_max);
+        let g = fmax(g_min, fmin(g_max, line.g(pc.eval(s))));
         acc += place(g, s, index, if ca { 1 } else { -1 }, line, out);
     }
     acc
