@@ -19,6 +19,32 @@ pub(crate) struct SfntSource<'a> {
     face: Face<'a>,
     raw: Option<FontRef<'a>>,
     info: SourceInfo,
+    /// Names of a format 2 `post` table, by glyph id, read once: ttf-parser looks each custom
+    /// name up by walking the string list from its start, which is quadratic over a font.
+    post_names: Option<Vec<Option<&'a str>>>,
+}
+
+/// All glyph names of a format 2 `post` table in one pass (`None` for other formats).
+fn post_names<'a>(face: &Face<'a>) -> Option<Vec<Option<&'a str>>> {
+    let data = face.raw_face().table(Tag::from_bytes(b"post"))?;
+    let be16 = |at: usize| data.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]));
+    if data.get(..4)? != [0, 2, 0, 0] {
+        return None;
+    }
+    let n = usize::from(be16(32)?);
+    let post = face.tables().post?;
+    let custom: Vec<&'a str> = post.names().collect();
+    let mut out = Vec::with_capacity(n);
+    for gid in 0..n {
+        let index = usize::from(be16(34 + 2 * gid)?);
+        out.push(if index < 258 {
+            // Macintosh standard names: ttf-parser finds these directly.
+            post.glyph_name(GlyphId(gid as u16))
+        } else {
+            custom.get(index - 258).copied()
+        });
+    }
+    Some(out)
 }
 
 const FORMAT: &str = "SFNT";
@@ -139,7 +165,9 @@ impl<'a> SfntSource<'a> {
             names_from,
             instance: (!location.is_empty()).then(|| location.join(" ")),
         };
+        let post_names = post_names(&face);
         Ok(SfntSource {
+            post_names,
             bytes,
             index,
             second: std::cell::OnceCell::new(),
@@ -231,6 +259,11 @@ impl Source for SfntSource<'_> {
     }
 
     fn glyph_name(&self, gid: u32) -> Option<&str> {
+        if let Some(names) = &self.post_names {
+            if let Some(name) = names.get(gid as usize).copied().flatten() {
+                return Some(name);
+            }
+        }
         self.face.glyph_name(gid16(gid))
     }
 
