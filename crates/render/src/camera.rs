@@ -62,6 +62,22 @@ impl Camera {
         Ray::new(self.eye, self.forward + self.right * sx + self.up * sy)
     }
 
+    /// The image point (pixels, x right, y down) where a world point appears; `None` behind the
+    /// eye. The inverse of [`Camera::ray`].
+    pub fn project(&self, p: DVec3, width: u32, height: u32) -> Option<(f64, f64)> {
+        let d = p - self.eye;
+        let z = d.dot(self.forward);
+        if z <= 0.0 {
+            return None;
+        }
+        let sx = d.dot(self.right) / (z * self.right.length_squared());
+        let sy = d.dot(self.up) / (z * self.up.length_squared());
+        Some((
+            (sx + 1.0) * 0.5 * width as f64,
+            (1.0 - sy) * 0.5 * height as f64,
+        ))
+    }
+
     /// The image height that gives square pixels for a width (from the ratio of the tangents of
     /// the half angles).
     pub fn natural_height(&self, width: u32) -> u32 {
@@ -92,5 +108,8 @@ mod tests {
         let r = c.ray(50.0, 0.0, 100, 100);
         assert!((r.dir.angle_between(DVec3::NEG_Z).to_degrees() - 20.0).abs() < 1e-9);
         assert!(r.dir.y > 0.0);
+        let p = c.ray(17.0, 83.0, 100, 100).at(3.0);
+        let (x, y) = c.project(p, 100, 100).unwrap();
+        assert!((x - 17.0).abs() < 1e-9 && (y - 83.0).abs() < 1e-9);
     }
 }

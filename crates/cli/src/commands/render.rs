@@ -19,6 +19,10 @@ pub struct Args {
     /// Output image (.png or .ppm); written atomically.
     #[arg(short, long, value_name = "OUT.png")]
     pub output: PathBuf,
+    /// Linear workflow: decode the scene's colours from sRGB and encode the image with the sRGB
+    /// curve (default: computed values are written directly, as RTrace does).
+    #[arg(long)]
+    pub srgb: bool,
     #[command(flatten)]
     pub common: CommonArgs,
 }
@@ -48,10 +52,6 @@ pub struct CommonArgs {
     /// Do not trace shadow rays.
     #[arg(long)]
     pub no_shadows: bool,
-    /// Linear workflow: decode the scene's colours from sRGB and encode the image with the sRGB
-    /// curve (default: computed values are written directly, as RTrace does).
-    #[arg(long)]
-    pub srgb: bool,
     /// No progress bar and no closing statistics line.
     #[arg(short, long)]
     pub quiet: bool,
@@ -71,7 +71,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     }
     let mut fonts = FontLibrary::new(SearchPaths::for_scene(scene.base_dir.as_deref()));
     let opts = BuildOptions {
-        srgb: args.common.srgb,
+        srgb: args.srgb,
         ..Default::default()
     };
     let (world, report) = match build_world(&scene, &mut fonts, &opts) {
@@ -84,7 +84,13 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     for w in &report.warnings {
         eprintln!("{w}");
     }
-    trace_and_save(&world, &args.common, None, &args.output)?;
+    let enc = if args.srgb {
+        Encoding::Srgb
+    } else {
+        Encoding::Direct
+    };
+    let size = image_size(&world, &args.common, None);
+    trace_and_save(&world, &args.common, size, enc, &args.output, |_| ())?;
     Ok(ExitCode::SUCCESS)
 }
 
@@ -100,13 +106,15 @@ pub(crate) fn image_size(world: &World, c: &CommonArgs, default: Option<(u32, u3
 
 /// Renders with a progress bar (stderr, only on a terminal and without --quiet), saves the
 /// picture atomically and prints the closing line.
+/// `overlay` may draw on the picture before it is saved (sheet labels).
 pub(crate) fn trace_and_save(
     world: &World,
     c: &CommonArgs,
-    default_size: Option<(u32, u32)>,
+    (width, height): (u32, u32),
+    enc: Encoding,
     output: &Path,
+    overlay: impl FnOnce(&mut prismtext_render::Picture),
 ) -> anyhow::Result<RenderStats> {
-    let (width, height) = image_size(world, c, default_size);
     let mut opts = RenderOptions::new(width, height);
     opts.aa = AaOptions {
         level: c.aa,
@@ -131,13 +139,9 @@ pub(crate) fn trace_and_save(
         bar.set_length(total as u64);
         bar.set_position(done as u64);
     };
-    let (pic, stats) = render(world, &opts, &progress)?;
+    let (mut pic, stats) = render(world, &opts, &progress)?;
     bar.finish_and_clear();
-    let enc = if c.srgb {
-        Encoding::Srgb
-    } else {
-        Encoding::Direct
-    };
+    overlay(&mut pic);
     pic.save(output, enc)?;
     if !c.quiet {
         eprintln!(

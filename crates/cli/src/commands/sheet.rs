@@ -1,12 +1,102 @@
-//! Placeholder until this subcommand's issue lands; the owner replaces this whole file.
+//! `prismtext sheet FONT.ppf -o SHEET.png`: every glyph of a font in a labelled grid.
 
+use std::path::PathBuf;
 use std::process::ExitCode;
 
-/// Arguments (none yet).
-#[derive(clap::Args, Debug)]
-pub struct Args {}
+use prismtext_render::material::Rgb;
+use prismtext_render::picture::Encoding;
+use prismtext_render::quick::{draw_label, label_width, sheet_world, SheetOptions};
 
-/// Refuses to run: this subcommand is not built yet.
-pub fn run(_args: &Args) -> anyhow::Result<ExitCode> {
-    anyhow::bail!("this subcommand is not built yet")
+use super::render::{trace_and_save, CommonArgs};
+use super::text::load_font;
+
+/// Render every glyph of a font in a grid, each labelled with its name.
+#[derive(clap::Args, Debug)]
+pub struct Args {
+    /// The font (.ppf): a path or a name in the project's fonts/.
+    pub font: String,
+    /// Output image (.png or .ppm).
+    #[arg(short, long, value_name = "SHEET.png")]
+    pub output: PathBuf,
+    /// Cell size, pixels [default: 96, smaller for fonts with many glyphs].
+    #[arg(long, value_name = "PX")]
+    pub cell: Option<u32>,
+    /// Columns [default: about a square grid].
+    #[arg(long, default_value_t = 0)]
+    pub columns: usize,
+    /// First glyph shown (index in the file).
+    #[arg(long, default_value_t = 0)]
+    pub first: usize,
+    /// Most glyphs shown (0 = all).
+    #[arg(long, default_value_t = 0)]
+    pub count: usize,
+    /// Font for the labels [default: the project's default font, else the sheet's font].
+    #[arg(long, value_name = "F.ppf")]
+    pub label_font: Option<String>,
+    #[command(flatten)]
+    pub common: CommonArgs,
+}
+
+/// Runs the subcommand.
+pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    let font = match load_font(Some(&args.font)) {
+        Ok(f) => f,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(2));
+        }
+    };
+    let labels = load_font(args.label_font.as_deref()).unwrap_or_else(|_| font.clone());
+    let shown = if args.count == 0 {
+        font.font.glyphs.len().saturating_sub(args.first)
+    } else {
+        args.count
+    };
+    // Keep the picture under about 16 megapixels unless a cell size is given.
+    let cell = args
+        .cell
+        .unwrap_or_else(|| {
+            let max_cell = (16.0e6 / (shown.max(1) as f64 * 1.25)).sqrt();
+            (max_cell as u32).clamp(40, 96)
+        })
+        .max(16);
+    let opts = SheetOptions {
+        cell_px: cell,
+        columns: args.columns,
+        first: args.first,
+        count: args.count,
+    };
+    let sheet = match sheet_world(&font, &opts) {
+        Ok(s) => s,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return Ok(ExitCode::from(1));
+        }
+    };
+    let size = (sheet.width, sheet.height);
+    let em = sheet.label_em_px;
+    trace_and_save(
+        &sheet.world,
+        &args.common,
+        size,
+        Encoding::Direct,
+        &args.output,
+        |pic| {
+            for c in &sheet.cells {
+                // Shrink long names to the cell.
+                let w = label_width(&labels, &c.label, em);
+                let em_fit = if w > c.width { em * c.width / w } else { em };
+                draw_label(
+                    pic,
+                    &labels,
+                    &c.label,
+                    c.x,
+                    c.baseline,
+                    em_fit,
+                    Rgb::splat(0.3),
+                );
+            }
+        },
+    )?;
+    Ok(ExitCode::SUCCESS)
 }
