@@ -148,3 +148,11 @@ fn bad_placements_and_figures_are_errors() {
         )
         .is_none());
 }
+
+#[test]
+fn shared_types_are_thread_safe_and_small() {
+    fn assert_send_sync<T: Send + Sync>() {}
+    assert_send_sync::<prismtext_prism::PreparedFigure>();
+    assert_send_sync::<prismtext_prism::PrismInstance>();
+    assert!(std::mem::size_of::<prismtext_prism::PrismInstance>() <= 128);
+}

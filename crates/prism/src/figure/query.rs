@@ -103,24 +103,27 @@ impl Line {
     /// computed values at these corners).
     #[inline(always)]
     fn box_extremes(&self, lo: Point, hi: Point) -> (f64, f64, f64, f64) {
-        let (ex, ey) = (self.e.x >= 0.0, self.e.y >= 0.0);
-        let h_max = self.h(Point::new(
-            if ey { lo.x } else { hi.x },
-            if ex { hi.y } else { lo.y },
-        ));
-        let h_min = self.h(Point::new(
-            if ey { hi.x } else { lo.x },
-            if ex { lo.y } else { hi.y },
-        ));
-        let g_max = self.g(Point::new(
-            if ex { hi.x } else { lo.x },
-            if ey { hi.y } else { lo.y },
-        ));
-        let g_min = self.g(Point::new(
-            if ex { lo.x } else { hi.x },
-            if ey { lo.y } else { hi.y },
-        ));
+        let (h_min, h_max) = self.box_h(lo, hi);
+        let (g_min, g_max) = self.box_g(lo, hi);
         (h_min, h_max, g_min, g_max)
+    }
+
+    /// `(min, max)` of the computed `h` over a box. Each term of `h` is monotone in its own
+    /// coordinate, so taking the extreme term values is bit-for-bit the value at the extreme
+    /// corner (branch-free).
+    #[inline(always)]
+    fn box_h(&self, lo: Point, hi: Point) -> (f64, f64) {
+        let (y0, y1) = (self.e.x * (lo.y - self.o.y), self.e.x * (hi.y - self.o.y));
+        let (x0, x1) = (self.e.y * (lo.x - self.o.x), self.e.y * (hi.x - self.o.x));
+        (fmin(y0, y1) - fmax(x0, x1), fmax(y0, y1) - fmin(x0, x1))
+    }
+
+    /// `(min, max)` of the computed `g` over a box (as [`Line::box_h`]).
+    #[inline(always)]
+    fn box_g(&self, lo: Point, hi: Point) -> (f64, f64) {
+        let (x0, x1) = (self.e.x * (lo.x - self.o.x), self.e.x * (hi.x - self.o.x));
+        let (y0, y1) = (self.e.y * (lo.y - self.o.y), self.e.y * (hi.y - self.o.y));
+        (fmin(x0, x1) + fmin(y0, y1), fmax(x0, x1) + fmax(y0, y1))
     }
 }
 
@@ -184,11 +187,12 @@ impl PreparedFigure {
         let verts: &[Point] = &self.verts;
         for run in &self.runs {
             sink.count(|s| s.runs_visited += 1);
-            let (h_min, h_max, g_min, g_max) = line.box_extremes(run.lo, run.hi);
+            let (h_min, h_max) = line.box_h(run.lo, run.hi);
             if h_max < 0.0 || h_min >= 0.0 {
                 sink.count(|s| s.runs_culled_side += 1);
                 continue;
             }
+            let (g_min, g_max) = line.box_g(run.lo, run.hi);
             if g_min >= line.g_b {
                 sink.count(|s| s.runs_culled_range += 1);
                 continue;
