@@ -1,5 +1,5 @@
-//! Ray–glyph intersection speed, fast path against the paper's reference method, on rays that
-//! hit the glyph prism's world box; plus the early-rejection rates of both, bytes per prepared
+//! Ray–glyph intersection speed, fast path against the paper's reference method (closed-form
+//! cubic roots as the paper had them, not polished), on rays that hit the glyph prism's world box; plus the early-rejection rates of both, bytes per prepared
 //! glyph and the instance size.
 //!
 //! `CARGO_TARGET_DIR=/work/target-prism cargo bench -p prismtext-prism --bench intersect`
@@ -202,7 +202,7 @@ fn summary() {
         let mut fast = Vec::new();
         let mut slow = Vec::new();
         let mut ratios = Vec::new();
-        let mut scratch = Scratch::default();
+        let mut scratch = Scratch::paper();
         for w in &ws {
             let a = ns_per_ray(w.rays.len(), || run_fast(w));
             let b = ns_per_ray(w.rays.len(), || run_ref(w, &mut scratch));
@@ -221,7 +221,7 @@ fn summary() {
         }
         // Rejection statistics on the same workload (instrumented entry points).
         let mut fs = FastStats::default();
-        let mut rs = Scratch::default();
+        let mut rs = Scratch::paper();
         let mut out = Vec::new();
         let mut hits = 0usize;
         let mut cap_hits = 0usize;
@@ -303,7 +303,7 @@ fn bench_kind(c: &mut Criterion, f: &Font, kind: Kind) {
         };
         group.throughput(Throughput::Elements(w.rays.len() as u64));
         group.bench_function(format!("fast/{name}"), |b| b.iter(|| run_fast(w)));
-        let mut s = Scratch::default();
+        let mut s = Scratch::paper();
         group.bench_function(format!("reference/{name}"), |b| {
             b.iter(|| run_ref(w, &mut s))
         });
@@ -314,7 +314,7 @@ fn bench_kind(c: &mut Criterion, f: &Font, kind: Kind) {
     group.bench_function("fast/all-glyphs", |b| {
         b.iter(|| ws.iter().map(run_fast).sum::<usize>())
     });
-    let mut s = Scratch::default();
+    let mut s = Scratch::paper();
     group.bench_function("reference/all-glyphs", |b| {
         b.iter(|| ws.iter().map(|w| run_ref(w, &mut s)).sum::<usize>())
     });
@@ -331,7 +331,7 @@ fn profile_loop(which: &str) {
         Kind::Isotropic
     };
     let ws = workloads(&f, kind);
-    let mut s = Scratch::default();
+    let mut s = Scratch::paper();
     let mut rays = 0usize;
     let passes: Option<u32> = std::env::var("PRISM_BENCH_PASSES")
         .ok()

@@ -8,6 +8,16 @@
 /// The cubic term is dropped when it is below 1e-12 of the largest coefficient (relative, so the
 /// decision does not depend on the glyph's scale).
 pub fn solve_cubic(a: f64, b: f64, c: f64, d: f64) -> ([f64; 3], usize) {
+    let (mut roots, n) = solve_cubic_closed_form(a, b, c, d);
+    for root in roots.iter_mut().take(n) {
+        *root = polish(*root, a, b, c, d);
+    }
+    (roots, n)
+}
+
+/// The closed form alone, as the paper solves it (no polishing Newton steps): fast, but off by
+/// up to ~1e-1 on nearly degenerate cubics.
+pub fn solve_cubic_closed_form(a: f64, b: f64, c: f64, d: f64) -> ([f64; 3], usize) {
     let scale = b.abs().max(c.abs()).max(d.abs());
     if a == 0.0 || a.abs() <= 1e-12 * scale {
         let (r, n) = solve_quadratic(b, c, d);
@@ -42,9 +52,6 @@ pub fn solve_cubic(a: f64, b: f64, c: f64, d: f64) -> ([f64; 3], usize) {
             *root = 2.0 * r * ang.cos() - shift;
         }
         n = 3;
-    }
-    for root in roots.iter_mut().take(n) {
-        *root = polish(*root, a, b, c, d);
     }
     (roots, n)
 }

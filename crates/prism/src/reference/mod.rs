@@ -15,7 +15,7 @@
 mod cubic;
 mod paper_tests;
 
-pub use cubic::{solve_cubic, solve_quadratic};
+pub use cubic::{solve_cubic, solve_cubic_closed_form, solve_quadratic};
 pub use paper_tests::{paper_reject, PaperStats, Rejection};
 
 use kurbo::{Point, Vec2};
@@ -45,11 +45,24 @@ fn cross(a: Vec2, b: Vec2) -> f64 {
 }
 
 /// All crossings of the infinite 2D line `o + t e` (em units, local frame) with the figure's
-/// elements, appended unsorted.
+/// elements, appended unsorted (cubic roots polished: see [`line_crossings_with`]).
 pub fn line_crossings(
     fig: &PreparedFigure,
     o: Point,
     e: Vec2,
+    stats: &mut PaperStats,
+    out: &mut Vec<RefCrossing>,
+) {
+    line_crossings_with(fig, o, e, true, stats, out)
+}
+
+/// [`line_crossings`], choosing whether the closed-form cubic roots are polished by Newton
+/// steps (`polish`; accurate, for tests) or used as they are (the paper's method).
+pub fn line_crossings_with(
+    fig: &PreparedFigure,
+    o: Point,
+    e: Vec2,
+    polish: bool,
     stats: &mut PaperStats,
     out: &mut Vec<RefCrossing>,
 ) {
@@ -114,7 +127,11 @@ pub fn line_crossings(
                     if pa == 0.0 {
                         stats.not_normalisable += 1;
                     }
-                    let (roots, n) = solve_cubic(pa, pb, pc, pd);
+                    let (roots, n) = if polish {
+                        solve_cubic(pa, pb, pc, pd)
+                    } else {
+                        solve_cubic_closed_form(pa, pb, pc, pd)
+                    };
                     let mut seen = [f64::NAN; 3];
                     for (k, &s) in roots[..n].iter().enumerate() {
                         if !(0.0..1.0).contains(&s) || seen[..k].contains(&s) {
@@ -146,12 +163,35 @@ pub fn contains_2d(fig: &PreparedFigure, p: Point) -> bool {
 }
 
 /// Reusable buffers, so that benchmarks of the reference do not measure the allocator.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug)]
 pub struct Scratch {
     crossings: Vec<RefCrossing>,
     hits: Vec<Hit>,
     /// Counters of the paper's tests, accumulated over every call using this scratch.
     pub stats: PaperStats,
+    /// Polish the closed-form cubic roots with Newton steps (default: yes; the paper did not).
+    pub polish: bool,
+}
+
+impl Default for Scratch {
+    fn default() -> Self {
+        Scratch {
+            crossings: Vec::new(),
+            hits: Vec::new(),
+            stats: PaperStats::default(),
+            polish: true,
+        }
+    }
+}
+
+impl Scratch {
+    /// Exactly the paper's method: closed-form cubic roots, not polished.
+    pub fn paper() -> Self {
+        Scratch {
+            polish: false,
+            ..Scratch::default()
+        }
+    }
 }
 
 /// All crossings of the ray with the prism in `(t_min, t_max)`, in increasing `t`.
@@ -233,7 +273,7 @@ pub fn intersect_all_with(
     let e = Vec2::new(d.x / m, d.y / m);
     let xs = &mut scratch.crossings;
     xs.clear();
-    line_crossings(fig, o2, e, stats, xs);
+    line_crossings_with(fig, o2, e, scratch.polish, stats, xs);
     for c in xs.iter_mut() {
         c.t /= m; // line parameter in units of e -> ray parameter
     }
