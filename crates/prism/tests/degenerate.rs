@@ -128,7 +128,7 @@ fn check(glyph: &Glyph, fill: FillRule, ray: Ray) -> Result<(), TestCaseError> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig { cases: 600, ..ProptestConfig::default() })]
+    #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
 
     #[test]
     fn degenerate_rays_through_outline_features(
