@@ -11,7 +11,11 @@
 //!    point is ever stored;
 //! 3. zero-length segments (a line, or a curve whose points all coincide) are dropped; they
 //!    change neither area nor shape. A contour with nothing left (a lone point: TrueType uses
-//!    them as anchors) is dropped too.
+//!    them as anchors) is dropped too;
+//! 4. a curve whose control points lie exactly on its chord, between its ends (fonts have many
+//!    such "straight curves"), is written as the line `l` it is: it covers the same points, and
+//!    the signed area of any path along a straight line depends only on its end points, so
+//!    area and bounding box are unchanged. The test is exact (font units, no tolerance).
 
 use kurbo::Point;
 use prismtext_ppf::{Contour, Element};
@@ -45,6 +49,8 @@ pub struct Cleanup {
     pub zero_length_segments: usize,
     /// Contours dropped because nothing but a point was left.
     pub degenerate_contours: usize,
+    /// Curves whose control points lie on their chord, written as lines.
+    pub straight_curves: usize,
     /// Contours closed with an added straight line because their last point differed from the
     /// first (the implicit closing segment of the source format made explicit).
     pub closing_lines_added: usize,
@@ -55,6 +61,7 @@ impl std::ops::AddAssign for Cleanup {
         self.zero_length_segments += o.zero_length_segments;
         self.degenerate_contours += o.degenerate_contours;
         self.closing_lines_added += o.closing_lines_added;
+        self.straight_curves += o.straight_curves;
     }
 }
 
@@ -175,7 +182,16 @@ impl OutlineCollector {
                     cleanup.zero_length_segments += 1;
                     continue;
                 }
+                let straight = match seg {
+                    Seg::Line(_) => false,
+                    Seg::Quad(q, p) => on_chord(p0, q, p),
+                    Seg::Cubic(c1, c2, p) => on_chord(p0, c1, p) && on_chord(p0, c2, p),
+                };
+                if straight {
+                    cleanup.straight_curves += 1;
+                }
                 elements.push(match seg {
+                    _ if straight => Element::Line { start: em(p0) },
                     Seg::Line(_) => Element::Line { start: em(p0) },
                     Seg::Quad(q, p3) => Element::Cubic {
                         start: em(p0),
@@ -198,6 +214,19 @@ impl OutlineCollector {
         }
         (out, cleanup)
     }
+}
+
+/// Whether `c` lies exactly on the segment `a`-`b` (within its span), for distinct `a`, `b`.
+fn on_chord(a: Point, c: Point, b: Point) -> bool {
+    let (dx, dy) = (b.x - a.x, b.y - a.y);
+    let (cx, cy) = (c.x - a.x, c.y - a.y);
+    if dx == 0.0 && dy == 0.0 {
+        return false;
+    }
+    // Font coordinates are integers or short binary fractions, so these products are exact.
+    let cross = dx * cy - dy * cx;
+    let dot = dx * cx + dy * cy;
+    cross == 0.0 && dot >= 0.0 && dot <= dx * dx + dy * dy
 }
 
 #[cfg(test)]
@@ -247,10 +276,26 @@ mod tests {
             Cleanup {
                 zero_length_segments: 2,
                 degenerate_contours: 1,
-                closing_lines_added: 0
+                closing_lines_added: 0,
+                straight_curves: 0,
             }
         );
         assert!((contours[0].signed_area() - 0.5).abs() < 1e-15);
+    }
+
+    #[test]
+    fn straight_curves_become_lines_with_the_same_area() {
+        let mut c = OutlineCollector::new();
+        c.move_to(0.0, 0.0);
+        c.quad_to(5.0, 0.0, 10.0, 0.0); // straight: control on the chord
+        c.curve_to(10.0, 3.0, 10.0, 7.0, 10.0, 10.0); // straight
+        c.quad_to(12.0, 12.0, 0.0, 10.0); // a real curve
+        c.quad_to(0.0, 12.0, 0.0, 5.0); // control beyond the chord: overshoots, stays a curve
+        c.close();
+        let (contours, cleanup) = c.finish(10.0);
+        assert_eq!(cleanup.straight_curves, 2);
+        let letters: String = contours[0].elements.iter().map(|e| e.letter()).collect();
+        assert_eq!(letters, "llccl");
     }
 
     #[test]

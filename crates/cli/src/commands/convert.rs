@@ -145,6 +145,14 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         for n in &r.notes {
             eprintln!("note: {n}");
         }
+        let c = &r.cleanup;
+        if c.zero_length_segments + c.degenerate_contours + c.straight_curves > 0 {
+            eprintln!(
+                "note: {} straight curve(s) written as lines, {} zero-length segment(s) and {} \
+                 single-point contour(s) dropped",
+                c.straight_curves, c.zero_length_segments, c.degenerate_contours
+            );
+        }
         eprintln!(
             "{} -> {}: {}",
             args.font.display(),
