@@ -252,6 +252,6 @@ fn critical_params(c: &CubicBez, dir: Vec2) -> impl Iterator<Item = f64> {
     // Bernstein quadratic q0 (1-s)² + 2 q1 s(1-s) + q2 s² in power basis.
     let a = q0 - 2.0 * q1 + q2;
     let b = 2.0 * (q1 - q0);
-    let (r, n) = crate::reference::solve_quadratic(a, b, q0);
+    let (r, n) = crate::solve::quadratic_roots(a, b, q0);
     r.into_iter().take(n).filter(|s| *s > 0.0 && *s < 1.0)
 }
