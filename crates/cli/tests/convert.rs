@@ -33,14 +33,26 @@ fn s(p: &Path) -> &str {
 #[test]
 fn converts_a_truetype_font() {
     let out = tmp("sans.ppf");
-    let (code, err) = run(&["convert", s(&fixture("DejaVuSans-subset.ttf")), "-o", s(&out)]);
+    let (code, err) = run(&[
+        "convert",
+        s(&fixture("DejaVuSans-subset.ttf")),
+        "-o",
+        s(&out),
+    ]);
     assert_eq!(code, 0, "{err}");
     assert!(err.contains("wrote 252 of 252 glyphs"), "{err}");
-    assert!(err.contains("kerning pairs from the GPOS kern feature"), "{err}");
+    assert!(
+        err.contains("kerning pairs from the GPOS kern feature"),
+        "{err}"
+    );
     let font = prismtext_ppf::read_ppf(&out).unwrap();
     assert_eq!(font.glyphs.len(), 252);
     assert_eq!(font.info.fill_rule, prismtext_ppf::FillRule::NonZero);
-    assert!(font.info.source.unwrap().starts_with("DejaVuSans-subset.ttf"));
+    assert!(font
+        .info
+        .source
+        .unwrap()
+        .starts_with("DejaVuSans-subset.ttf"));
 }
 
 #[test]
@@ -128,7 +140,12 @@ fn encodings() {
     assert_eq!(enc.name_for(45), Some("minus"));
 
     let font = tmp("enc-sans.ppf");
-    let (code, err) = run(&["convert", s(&fixture("DejaVuSans-subset.ttf")), "-o", s(&font)]);
+    let (code, err) = run(&[
+        "convert",
+        s(&fixture("DejaVuSans-subset.ttf")),
+        "-o",
+        s(&font),
+    ]);
     assert_eq!(code, 0, "{err}");
     let out = tmp("unicode.ppe");
     let (code, err) = run(&["encoding", "unicode", "--font", s(&font), "-o", s(&out)]);
@@ -137,9 +154,19 @@ fn encodings() {
     let (code, err) = run(&["encoding", "unicode", "-o", s(&out)]);
     assert_eq!(code, 1, "{err}");
     let out = tmp("dingbats.ppe");
-    let (code, err) = run(&["encoding", "builtin", "--font", s(&fixture("D050000L.t1")), "-o", s(&out)]);
+    let (code, err) = run(&[
+        "encoding",
+        "builtin",
+        "--font",
+        s(&fixture("D050000L.t1")),
+        "-o",
+        s(&out),
+    ]);
     assert_eq!(code, 0, "{err}");
-    assert_eq!(prismtext_ppf::read_ppe(&out).unwrap().name_for(33), Some("a1"));
+    assert_eq!(
+        prismtext_ppf::read_ppe(&out).unwrap().name_for(33),
+        Some("a1")
+    );
     let (code, err) = run(&["encoding", "klingon", "-o", s(&out)]);
     assert_eq!(code, 2, "{err}");
     assert!(err.contains("ascii, latin1, cp1252"), "{err}");

@@ -92,9 +92,10 @@ pub fn detect(bytes: &[u8]) -> Result<SourceFormat, Error> {
 
 /// A short description of unknown bytes for the error message.
 fn describe(bytes: &[u8]) -> String {
-    let text = bytes.iter().take(512).all(|&b| {
-        b.is_ascii_graphic() || b.is_ascii_whitespace()
-    });
+    let text = bytes
+        .iter()
+        .take(512)
+        .all(|&b| b.is_ascii_graphic() || b.is_ascii_whitespace());
     if bytes.starts_with(b"StartFontMetrics") {
         return "an AFM metrics file; convert the .pfa/.pfb it belongs to (give the AFM with --afm)"
             .into();
@@ -130,7 +131,10 @@ mod tests {
             detect(b"ttcf\0\x01\0\0\0\0\0\x02\0\0\0\x14\0\0\0\x20").unwrap(),
             SourceFormat::Collection(2)
         );
-        assert_eq!(detect(b"%!PS-AdobeFont-1.0: X").unwrap(), SourceFormat::Type1);
+        assert_eq!(
+            detect(b"%!PS-AdobeFont-1.0: X").unwrap(),
+            SourceFormat::Type1
+        );
         let mut pfb = vec![0x80, 1, 20, 0, 0, 0];
         pfb.extend_from_slice(b"%!FontType1-1.0: X");
         assert_eq!(detect(&pfb).unwrap(), SourceFormat::Type1);

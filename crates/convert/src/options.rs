@@ -17,9 +17,9 @@ pub struct VariationSetting {
 impl FromStr for VariationSetting {
     type Err = Error;
     fn from_str(s: &str) -> Result<Self, Error> {
-        let (axis, value) = s
-            .split_once('=')
-            .ok_or_else(|| Error::Variation(format!("'{s}': expected AXIS=VALUE, e.g. wght=700")))?;
+        let (axis, value) = s.split_once('=').ok_or_else(|| {
+            Error::Variation(format!("'{s}': expected AXIS=VALUE, e.g. wght=700"))
+        })?;
         let axis = axis.trim();
         if axis.is_empty() || axis.len() > 4 || !axis.is_ascii() {
             return Err(Error::Variation(format!(

@@ -13,7 +13,10 @@ use proptest::prelude::*;
 fn survive(bytes: &[u8]) -> Result<(), Error> {
     let c = convert(bytes, &ConvertOptions::default())?;
     let r = &c.report;
-    assert_eq!(r.written + r.skipped.len() + r.not_selected, r.glyphs_in_font);
+    assert_eq!(
+        r.written + r.skipped.len() + r.not_selected,
+        r.glyphs_in_font
+    );
     assert_eq!(c.font.glyphs.len(), r.written);
     let text = prismtext_ppf::write_ppf(&c.font).expect("converted fonts always write");
     prismtext_ppf::parse_ppf(&text).expect("and read back");
@@ -24,8 +27,13 @@ fn survive(bytes: &[u8]) -> Result<(), Error> {
 fn empty_and_non_fonts_are_refused_clearly() {
     assert!(matches!(survive(b""), Err(Error::Empty)));
     let e = survive(b"just some text\n").unwrap_err().to_string();
-    assert!(e.contains("not a font") && e.contains("text starting with"), "{e}");
-    let e = survive(&[0x89, b'P', b'N', b'G', 13, 10, 26, 10]).unwrap_err().to_string();
+    assert!(
+        e.contains("not a font") && e.contains("text starting with"),
+        "{e}"
+    );
+    let e = survive(&[0x89, b'P', b'N', b'G', 13, 10, 26, 10])
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("binary data"), "{e}");
     let e = survive(b"StartFontMetrics 4.1\n").unwrap_err().to_string();
     assert!(e.contains("AFM"), "{e}");
@@ -46,7 +54,10 @@ fn truncated_fonts_never_panic() {
         let mut errors = 0;
         let mut partial = 0;
         let n = bytes.len();
-        let cuts: Vec<usize> = (1..200).map(|k| n * k / 200).chain([1, 4, 11, 12, 13, n - 1]).collect();
+        let cuts: Vec<usize> = (1..200)
+            .map(|k| n * k / 200)
+            .chain([1, 4, 11, 12, 13, n - 1])
+            .collect();
         for cut in cuts {
             match survive(&bytes[..cut]) {
                 Err(e) => {

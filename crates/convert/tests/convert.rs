@@ -90,7 +90,11 @@ fn names_are_valid_unique_and_fall_back_to_the_agl() {
         let c = convert(&read_fixture(file), &opts()).unwrap();
         let mut seen = std::collections::HashSet::new();
         for g in &c.font.glyphs {
-            assert!(prismtext_convert::names::is_valid_name(&g.name), "{file}: {:?}", g.name);
+            assert!(
+                prismtext_convert::names::is_valid_name(&g.name),
+                "{file}: {:?}",
+                g.name
+            );
             assert!(seen.insert(g.name.clone()), "{file}: /{} twice", g.name);
         }
     }
@@ -132,11 +136,17 @@ fn selection_and_renames() {
     assert_eq!(names, ["A", "V"]);
     assert_eq!(c.report.missing.len(), 1);
     assert!(c.report.missing[0].contains("U+2603"));
-    assert_eq!(c.report.written + c.report.not_selected, c.report.glyphs_in_font);
+    assert_eq!(
+        c.report.written + c.report.not_selected,
+        c.report.glyphs_in_font
+    );
     // Kerning only between written glyphs; DejaVu kerns A V.
     assert!(c.font.kerning("A", "V") < 0.0);
-    assert!(c.font.kerning.iter().all(|k| names.contains(&k.left.as_str())
-        && names.contains(&k.right.as_str())));
+    assert!(c
+        .font
+        .kerning
+        .iter()
+        .all(|k| names.contains(&k.left.as_str()) && names.contains(&k.right.as_str())));
 
     let mut o = opts();
     o.selection.unicodes = prismtext_convert::parse_unicode_ranges("U+0030-0039").unwrap();
@@ -154,7 +164,10 @@ fn selection_and_renames() {
     assert!(matches!(convert(&bytes, &o), Err(Error::Selection(_))));
     let mut o = opts();
     o.selection.chars = vec!['\u{2603}'];
-    assert!(matches!(convert(&bytes, &o), Err(Error::NothingSelected(_))));
+    assert!(matches!(
+        convert(&bytes, &o),
+        Err(Error::NothingSelected(_))
+    ));
 }
 
 /// Independent reading of an AFM's KPX lines.
@@ -195,9 +208,14 @@ fn cff_gpos_kerning_matches_the_type1_afm_of_the_same_design() {
     // URW ship NimbusSans as OpenType CFF (GPOS kerning) and as Type 1 (AFM KPX) from one
     // source: the two readers must agree on every pair both fonts have.
     let otf = convert(&read_fixture("NimbusSans-subset.otf"), &opts()).unwrap();
-    assert_eq!(otf.report.kerning_from.as_deref(), Some("GPOS kern feature"));
+    assert_eq!(
+        otf.report.kerning_from.as_deref(),
+        Some("GPOS kern feature")
+    );
     assert!(otf.font.kerning.len() > 500, "{}", otf.font.kerning.len());
-    let afm = kpx(&String::from_utf8_lossy(&read_fixture("NimbusSans-Regular.afm")));
+    let afm = kpx(&String::from_utf8_lossy(&read_fixture(
+        "NimbusSans-Regular.afm",
+    )));
     let map: std::collections::HashMap<(&str, &str), f64> = afm
         .iter()
         .map(|(a, b, v)| ((a.as_str(), b.as_str()), *v))
@@ -224,7 +242,11 @@ fn metadata_is_recorded() {
     assert_eq!(i.fill_rule, prismtext_ppf::FillRule::NonZero);
     assert_eq!(i.ascender, Some(1901.0 / 2048.0));
     assert_eq!(i.descender, Some(-483.0 / 2048.0));
-    assert!(i.source.as_deref().unwrap().starts_with("DejaVuSans-subset.ttf, Version 2.37"));
+    assert!(i
+        .source
+        .as_deref()
+        .unwrap()
+        .starts_with("DejaVuSans-subset.ttf, Version 2.37"));
     assert_eq!(c.font.glyph("A").unwrap().unicodes, vec![0x41]);
     assert_eq!(c.font.glyph("space").unwrap().contours.len(), 0);
     assert!(c.report.empty >= 2);

@@ -25,7 +25,11 @@ fn builtin_encoding_matches_the_afm_codes() {
     assert!(expect.len() > 150);
     let bytes = read_fixture("D050000L.t1");
     let o = ConvertOptions::default();
-    let (enc, _) = generate(EncodingKind::Builtin, Some(EncodingFont::Source(&bytes, &o))).unwrap();
+    let (enc, _) = generate(
+        EncodingKind::Builtin,
+        Some(EncodingFont::Source(&bytes, &o)),
+    )
+    .unwrap();
     let got: Vec<(u32, String)> = enc.entries.into_iter().map(|e| (e.code, e.name)).collect();
     assert_eq!(got, expect);
     // A .ppf cannot give a built-in encoding; a plain TrueType font has none.
@@ -76,7 +80,10 @@ fn fitting_to_a_font_leaves_out_what_it_lacks() {
 
 #[test]
 fn ascii_is_the_original_file() {
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/rtrace/fonts/ascii.ppe");
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../../shared/rtrace/fonts/ascii.ppe"
+    );
     let Ok(text) = std::fs::read_to_string(path) else {
         eprintln!("SKIPPED: {path} is absent");
         return;

@@ -30,7 +30,11 @@ fn compare(glyph: &Glyph, reference: Vec<Vec<common::Seg>>, upem: f64) -> f64 {
             for k in 0..4 {
                 let d = (got[k] - r[k] / upem).abs();
                 worst = worst.max(d);
-                assert!(d <= TOL, "/{}: bbox {got:?} vs reference {r:?}/{upem}", glyph.name);
+                assert!(
+                    d <= TOL,
+                    "/{}: bbox {got:?} vs reference {r:?}/{upem}",
+                    glyph.name
+                );
             }
         }
         (g, r) => panic!("/{}: bbox {g:?} vs reference {r:?}", glyph.name),
@@ -60,7 +64,9 @@ fn check_sfnt(file: &str, expect_format: &str) {
         let reference = rec.finish();
         curves += reference.iter().map(Vec::len).sum::<usize>();
         worst = worst.max(compare(glyph, reference, upem));
-        let adv = face.glyph_hor_advance(ttf_parser::GlyphId(gid as u16)).unwrap();
+        let adv = face
+            .glyph_hor_advance(ttf_parser::GlyphId(gid as u16))
+            .unwrap();
         assert_eq!(glyph.advance, Some(f64::from(adv) / upem));
     }
     eprintln!("{file}: {n} glyphs, {curves} source segments, worst deviation {worst:e} em");

@@ -11,7 +11,10 @@ fuzz_target!(|data: &[u8]| {
     let opts = prismtext_convert::ConvertOptions::default();
     if let Ok(c) = prismtext_convert::convert(data, &opts) {
         let r = &c.report;
-        assert_eq!(r.written + r.skipped.len() + r.not_selected, r.glyphs_in_font);
+        assert_eq!(
+            r.written + r.skipped.len() + r.not_selected,
+            r.glyphs_in_font
+        );
         let text = prismtext_ppf::write_ppf(&c.font).expect("converted fonts always write");
         prismtext_ppf::parse_ppf(&text).expect("and read back");
     }

@@ -174,7 +174,9 @@ pub fn generate(
     let mut entries = Vec::new();
     if kind == EncodingKind::Unicode {
         let f = ppf.ok_or_else(|| {
-            Error::Encoding("'unicode' needs a font (--font): it lists the font's code points".into())
+            Error::Encoding(
+                "'unicode' needs a font (--font): it lists the font's code points".into(),
+            )
         })?;
         let mut seen = std::collections::HashSet::new();
         let mut all: Vec<(u32, &str)> = Vec::new();
@@ -302,6 +304,9 @@ mod tests {
         assert!(generate(EncodingKind::Unicode, None).is_err());
         assert!(generate(EncodingKind::Builtin, None).is_err());
         assert!("nope".parse::<EncodingKind>().is_err());
-        assert_eq!("CP1252".parse::<EncodingKind>().unwrap(), EncodingKind::Cp1252);
+        assert_eq!(
+            "CP1252".parse::<EncodingKind>().unwrap(),
+            EncodingKind::Cp1252
+        );
     }
 }

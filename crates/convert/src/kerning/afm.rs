@@ -76,11 +76,7 @@ pub fn parse_afm(bytes: &[u8]) -> Result<Afm, Error> {
 }
 
 /// Resolves AFM pairs to glyph ids; pairs naming glyphs the font lacks are counted in a note.
-pub(crate) fn pairs_to_gids(
-    afm: &Afm,
-    index: &HashMap<&str, u32>,
-    wanted: &[bool],
-) -> RawKerning {
+pub(crate) fn pairs_to_gids(afm: &Afm, index: &HashMap<&str, u32>, wanted: &[bool]) -> RawKerning {
     let is_wanted = |g: u32| wanted.get(g as usize).copied().unwrap_or(false);
     let mut unknown = 0;
     let mut pairs = Vec::new();

@@ -242,10 +242,7 @@ pub(crate) fn kern_feature_pairs(
         ));
     }
     if tally.errors > 0 {
-        notes.push(format!(
-            "{} malformed GPOS record(s) ignored",
-            tally.errors
-        ));
+        notes.push(format!("{} malformed GPOS record(s) ignored", tally.errors));
     }
     let pairs = order
         .into_iter()

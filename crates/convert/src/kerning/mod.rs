@@ -25,10 +25,15 @@ mod tests {
     fn gpos_pairs_equal_the_kern_table_in_dejavu() {
         // DejaVu ships the same kerning twice, as GPOS class pairs and as a kern table: the two
         // readers must produce the same glyph pairs and values.
-        let path = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/fonts/DejaVuSans-subset.ttf");
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/tests/fonts/DejaVuSans-subset.ttf"
+        );
         let bytes = std::fs::read(path).unwrap();
         let font = FontRef::new(&bytes).unwrap();
-        let n = ttf_parser::Face::parse(&bytes, 0).unwrap().number_of_glyphs();
+        let n = ttf_parser::Face::parse(&bytes, 0)
+            .unwrap()
+            .number_of_glyphs();
         let wanted = vec![true; usize::from(n)];
         let mut g = gpos::kern_feature_pairs(&font, &wanted, false).unwrap();
         let mut k = kern_table::pairs(&font, &wanted).unwrap();

@@ -27,7 +27,10 @@ pub(crate) struct SfntSource<'a> {
 /// All glyph names of a format 2 `post` table in one pass (`None` for other formats).
 fn post_names<'a>(face: &Face<'a>) -> Option<Vec<Option<&'a str>>> {
     let data = face.raw_face().table(Tag::from_bytes(b"post"))?;
-    let be16 = |at: usize| data.get(at..at + 2).map(|b| u16::from_be_bytes([b[0], b[1]]));
+    let be16 = |at: usize| {
+        data.get(at..at + 2)
+            .map(|b| u16::from_be_bytes([b[0], b[1]]))
+    };
     if data.get(..4)? != [0, 2, 0, 0] {
         return None;
     }

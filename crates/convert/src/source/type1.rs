@@ -49,9 +49,7 @@ impl Type1Source {
         let bbox = font.bbox();
         let (ascender, descender) = match &afm {
             // Some AFMs (URW's) state 0 for both: as good as absent.
-            Some(a)
-                if a.ascender.unwrap_or(0.0) != 0.0 || a.descender.unwrap_or(0.0) != 0.0 =>
-            {
+            Some(a) if a.ascender.unwrap_or(0.0) != 0.0 || a.descender.unwrap_or(0.0) != 0.0 => {
                 (a.ascender, a.descender)
             }
             // Else the font bounding box is the only vertical extent a Type 1 font states.

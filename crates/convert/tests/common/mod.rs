@@ -38,7 +38,8 @@ impl Recorder {
         self.pen = [x, y];
     }
     pub fn curve_to(&mut self, ax: f64, ay: f64, bx: f64, by: f64, x: f64, y: f64) {
-        self.cur.push(Seg::Cubic(self.pen, [ax, ay], [bx, by], [x, y]));
+        self.cur
+            .push(Seg::Cubic(self.pen, [ax, ay], [bx, by], [x, y]));
         self.pen = [x, y];
     }
     pub fn close(&mut self) {
@@ -134,12 +135,22 @@ impl Seg {
             }
             Seg::Cubic(a, c1, c2, b) => {
                 let p = [
-                    u * u * u * a[0] + 3.0 * u * u * t * c1[0] + 3.0 * u * t * t * c2[0] + t * t * t * b[0],
-                    u * u * u * a[1] + 3.0 * u * u * t * c1[1] + 3.0 * u * t * t * c2[1] + t * t * t * b[1],
+                    u * u * u * a[0]
+                        + 3.0 * u * u * t * c1[0]
+                        + 3.0 * u * t * t * c2[0]
+                        + t * t * t * b[0],
+                    u * u * u * a[1]
+                        + 3.0 * u * u * t * c1[1]
+                        + 3.0 * u * t * t * c2[1]
+                        + t * t * t * b[1],
                 ];
                 let d = [
-                    3.0 * (u * u * (c1[0] - a[0]) + 2.0 * u * t * (c2[0] - c1[0]) + t * t * (b[0] - c2[0])),
-                    3.0 * (u * u * (c1[1] - a[1]) + 2.0 * u * t * (c2[1] - c1[1]) + t * t * (b[1] - c2[1])),
+                    3.0 * (u * u * (c1[0] - a[0])
+                        + 2.0 * u * t * (c2[0] - c1[0])
+                        + t * t * (b[0] - c2[0])),
+                    3.0 * (u * u * (c1[1] - a[1])
+                        + 2.0 * u * t * (c2[1] - c1[1])
+                        + t * t * (b[1] - c2[1])),
                 ];
                 (p, d)
             }
@@ -203,7 +214,12 @@ impl Seg {
                 }
             }
         }
-        let mut bb = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+        let mut bb = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
         for t in ts.into_iter().filter(|t| (0.0..=1.0).contains(t)) {
             let (p, _) = self.eval(t);
             bb[0] = bb[0].min(p[0]);
@@ -237,7 +253,12 @@ pub fn area_and_bbox(contours: &[Vec<Seg>]) -> (f64, Option<[f64; 4]>) {
             let b = s.bbox();
             bb = Some(match bb {
                 None => b,
-                Some(o) => [o[0].min(b[0]), o[1].min(b[1]), o[2].max(b[2]), o[3].max(b[3])],
+                Some(o) => [
+                    o[0].min(b[0]),
+                    o[1].min(b[1]),
+                    o[2].max(b[2]),
+                    o[3].max(b[3]),
+                ],
             });
         }
     }
