@@ -117,6 +117,27 @@ fn run(rays_per_glyph: usize, fill: FillRule, seed: u64) -> (u64, u64) {
                         inst.intersect(&ray, 0.0, f64::INFINITY),
                         fwd.first().copied()
                     );
+                    // Any window (t1, t2) sees exactly the crossings inside it.
+                    if all.len() >= 2 {
+                        let t1 = all[0].t + (all[1].t - all[0].t) * rng.f64();
+                        let t2 = t1 + (all[all.len() - 1].t - t1) * rng.f64();
+                        let mut win = Vec::new();
+                        inst.intersect_all(&ray, t1, t2, &mut win);
+                        let want: Vec<&Hit> = all.iter().filter(|h| h.t > t1 && h.t < t2).collect();
+                        assert_eq!(
+                            win.len(),
+                            want.len(),
+                            "window ({t1}, {t2}) {ray:?}\n{all:?}\n{win:?}"
+                        );
+                        for (x, y) in win.iter().zip(&want) {
+                            assert!(
+                                x.entering == y.entering
+                                    && (x.t - y.t).abs() <= 1e-12 * (1.0 + y.t.abs())
+                            );
+                        }
+                        let near = inst.intersect(&ray, t1, t2);
+                        assert_eq!(near.map(|h| h.entering), want.first().map(|h| h.entering));
+                    }
                 }
             }
         }

@@ -1,0 +1,73 @@
+//! Scale-freeness: the same glyph placed at 1e-6 and 1e6 world units per em gives the same
+//! crossings (ray parameters scaled accordingly) as at 1 unit per em — no absolute epsilon.
+
+mod common;
+
+use std::sync::Arc;
+
+use common::*;
+use prismtext_ppf::FillRule;
+use prismtext_prism::{DVec3, Placement, PreparedFigure, PrismInstance, Ray};
+
+fn scaled(s: f64) -> Placement {
+    let p = oblique_placement();
+    Placement {
+        origin: p.origin * s,
+        x_axis: p.x_axis * s,
+        y_axis: p.y_axis * s,
+        z_axis: p.z_axis * s,
+    }
+}
+
+#[test]
+fn crossings_do_not_depend_on_scale() {
+    let mut rng = Rng(31);
+    let mut compared = 0u32;
+    for name in TEST_FONTS {
+        let Some(font) = legacy_font(name) else {
+            return;
+        };
+        for glyph in font.glyphs.iter().step_by(5) {
+            let fig = Arc::new(PreparedFigure::new(glyph, FillRule::NonZero).unwrap());
+            let unit = PrismInstance::new(fig.clone(), scaled(1.0)).unwrap();
+            let b = unit.bounds();
+            if b.is_empty() {
+                continue;
+            }
+            for _ in 0..10 {
+                let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+                let dir = rng.unit();
+                let origin = target - dir * 3.0;
+                let mut base = Vec::new();
+                unit.intersect_all(&Ray::new(origin, dir), 0.0, f64::INFINITY, &mut base);
+                for s in [1e-6, 1e6] {
+                    let inst = PrismInstance::new(fig.clone(), scaled(s)).unwrap();
+                    let mut hits = Vec::new();
+                    // Same direction vector: t scales with s.
+                    inst.intersect_all(&Ray::new(origin * s, dir), 0.0, f64::INFINITY, &mut hits);
+                    assert_eq!(
+                        hits.len(),
+                        base.len(),
+                        "{name} /{} s={s}\n{base:?}\n{hits:?}",
+                        glyph.name
+                    );
+                    for (h, g) in hits.iter().zip(&base) {
+                        assert_eq!(h.entering, g.entering);
+                        assert_eq!(
+                            std::mem::discriminant(&h.part),
+                            std::mem::discriminant(&g.part)
+                        );
+                        assert!(
+                            (h.t / s - g.t).abs() <= 1e-9 * g.t.abs(),
+                            "{} vs {}",
+                            h.t / s,
+                            g.t
+                        );
+                    }
+                    compared += 1;
+                }
+            }
+        }
+    }
+    println!("{compared} scaled rays compared");
+}
