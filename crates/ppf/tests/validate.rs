@@ -100,3 +100,19 @@ fn encoding_warnings() {
         .collect();
     assert_eq!(c, ["W0204"]);
 }
+
+#[test]
+fn exact_self_intersection_test_has_no_false_alarms_at_joints() {
+    // A circle of four cubics joined at its extrema (pieces of zero length at t = 0 and 1),
+    // plus a spur with a vertical tangent: no crossing anywhere.
+    let k = 0.5522847498;
+    let circle = format!(
+        "/o\n1\n4\nc 1 0 1 {k} {a} 1\nc 0 1 -{k} 1 -1 {k}\nc -1 0 -1 -{k} -{k} -1\nc 0 -1 {k} -1 1 -{k}\n",
+        a = k
+    );
+    assert!(codes(&circle).is_empty(), "{:?}", codes(&circle));
+    let spur = "/t\n1\n5\nl .15 .775\nc .15 .720833 .125 .704167 .0708333 .629167\nc .0708333 .55 .0708333 .491667 0 .491667\nl 0 .541667\nl 0 .775\n";
+    assert!(codes(spur).is_empty());
+    // One cubic with a loop (its control points crossed) does cross itself.
+    assert_eq!(codes("/q\n1\n2\nc 0 0 2 1 -1 1\nl 1 0\n"), ["W0105"]);
+}

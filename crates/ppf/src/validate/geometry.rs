@@ -1,7 +1,7 @@
 //! Geometry behind the contour checks: flattening with a bounded error, segment crossings and
 //! scanline winding numbers. Used for warnings only, so a flattening tolerance is acceptable.
 
-use kurbo::{CubicBez, Point};
+use kurbo::{CubicBez, ParamCurve, ParamCurveExtrema, PathSeg, Point};
 
 use crate::model::Contour;
 
@@ -43,44 +43,120 @@ pub(super) fn cubic_is_flat(c: &CubicBez) -> bool {
     dist(c.p1) <= 1e-9 * size && dist(c.p2) <= 1e-9 * size
 }
 
-fn orient(a: Point, b: Point, c: Point) -> f64 {
-    (b - a).cross(c - a)
-}
-
-/// Proper crossing of segments ab and cd (touching at an endpoint does not count).
-fn segments_cross(a: Point, b: Point, c: Point, d: Point) -> bool {
-    if a.x.max(b.x) < c.x.min(d.x)
-        || c.x.max(d.x) < a.x.min(b.x)
-        || a.y.max(b.y) < c.y.min(d.y)
-        || c.y.max(d.y) < a.y.min(b.y)
-    {
-        return false;
-    }
-    let o1 = orient(a, b, c);
-    let o2 = orient(a, b, d);
-    let o3 = orient(c, d, a);
-    let o4 = orient(c, d, b);
-    o1 * o2 < 0.0 && o3 * o4 < 0.0
-}
-
 fn edges(poly: &Polyline) -> impl Iterator<Item = (Point, Point)> + '_ {
     let n = poly.len();
     (0..n).map(move |i| (poly[i], poly[(i + 1) % n]))
 }
 
-/// Whether a closed polyline crosses itself (non-adjacent edges crossing properly).
-pub(super) fn self_intersects(poly: &Polyline) -> bool {
-    let n = poly.len();
-    if n < 4 {
-        return false;
-    }
-    let e: Vec<(Point, Point)> = edges(poly).collect();
-    for i in 0..n {
-        for j in i + 2..n {
-            if i == 0 && j == n - 1 {
+/// A monotone piece of a segment: x and y are monotone on `[t0, t1]`, so the box of any
+/// sub-range is the box of its end points.
+#[derive(Clone, Copy)]
+struct Piece {
+    seg: PathSeg,
+    t0: f64,
+    t1: f64,
+}
+
+/// The contour's segments split at their x and y extrema, without pieces shorter than
+/// `1e-9 * size` (zero-length segments, extrema at t = 0): dropping them makes their neighbours
+/// consecutive, as they are geometrically.
+fn pieces(contour: &Contour, size: f64) -> Vec<Piece> {
+    contour
+        .segments()
+        .flat_map(|s| {
+            let seg = s.to_path_seg();
+            seg.extrema_ranges().into_iter().map(move |r| Piece {
+                seg,
+                t0: r.start,
+                t1: r.end,
+            })
+        })
+        .filter(|p| (p.seg.eval(p.t1) - p.seg.eval(p.t0)).hypot() > 1e-9 * size)
+        .collect()
+}
+
+fn bbox(p: Point, q: Point) -> kurbo::Rect {
+    kurbo::Rect::from_points(p, q)
+}
+
+/// Whether two monotone pieces meet anywhere, except within `1e-6 * size` of `joint` (the point
+/// that adjacent pieces share). Exact up to `1e-9 * size`: subdivision of the true curves, not of
+/// a flattening.
+fn pieces_meet(a: Piece, b: Piece, joint: Option<Point>, size: f64) -> bool {
+    let stop = 1e-9 * size;
+    let near_joint = 1e-6 * size;
+    let mut stack = vec![(a.t0, a.t1, b.t0, b.t1)];
+    let mut work = 0usize;
+    while let Some((a0, a1, b0, b1)) = stack.pop() {
+        work += 1;
+        if work > 20_000 {
+            // Only collinear overlaps need this much: they do meet.
+            return true;
+        }
+        let (pa0, pa1) = (a.seg.eval(a0), a.seg.eval(a1));
+        let (pb0, pb1) = (b.seg.eval(b0), b.seg.eval(b1));
+        let (ba, bb) = (bbox(pa0, pa1), bbox(pb0, pb1));
+        if ba.x1 < bb.x0 || bb.x1 < ba.x0 || ba.y1 < bb.y0 || bb.y1 < ba.y0 {
+            continue;
+        }
+        let size_a = ba.width().max(ba.height());
+        let size_b = bb.width().max(bb.height());
+        if size_a <= stop && size_b <= stop {
+            let at = ba.center();
+            if joint.is_some_and(|j| (at - j).hypot() <= near_joint) {
                 continue;
             }
-            if segments_cross(e[i].0, e[i].1, e[j].0, e[j].1) {
+            return true;
+        }
+        if size_a >= size_b {
+            let m = 0.5 * (a0 + a1);
+            stack.push((a0, m, b0, b1));
+            stack.push((m, a1, b0, b1));
+        } else {
+            let m = 0.5 * (b0 + b1);
+            stack.push((a0, a1, b0, m));
+            stack.push((a0, a1, m, b1));
+        }
+    }
+    false
+}
+
+fn pieces_box(p: &Piece) -> kurbo::Rect {
+    bbox(p.seg.eval(p.t0), p.seg.eval(p.t1))
+}
+
+/// Whether a contour crosses or touches itself anywhere but at the joints of consecutive pieces.
+pub(super) fn contour_self_intersects(contour: &Contour) -> bool {
+    let size = contour
+        .bounding_box()
+        .map_or(0.0, |b| b.width().max(b.height()));
+    if size == 0.0 {
+        return false;
+    }
+    let ps = pieces(contour, size);
+    let n = ps.len();
+    let boxes: Vec<kurbo::Rect> = ps.iter().map(pieces_box).collect();
+    for i in 0..n {
+        for j in i + 1..n {
+            if !boxes[i].overlaps(boxes[j]) && !touching(boxes[i], boxes[j]) {
+                continue;
+            }
+            // Consecutive pieces share a joint; with two pieces they share both ends.
+            let joint = if j == i + 1 {
+                Some(ps[j].seg.eval(ps[j].t0))
+            } else if i == 0 && j == n - 1 {
+                Some(ps[i].seg.eval(ps[i].t0))
+            } else {
+                None
+            };
+            if n == 2 {
+                // A two-piece contour meets at both joints: test the two halves of each.
+                if halves_meet(ps[0], ps[1], size) {
+                    return true;
+                }
+                continue;
+            }
+            if pieces_meet(ps[i], ps[j], joint, size) {
                 return true;
             }
         }
@@ -88,24 +164,82 @@ pub(super) fn self_intersects(poly: &Polyline) -> bool {
     false
 }
 
-fn boundaries_cross(a: &Polyline, b: &Polyline) -> bool {
-    let bb = |p: &Polyline| {
-        p.iter().fold(
-            kurbo::Rect::new(f64::MAX, f64::MAX, f64::MIN, f64::MIN),
-            |r, q| kurbo::Rect::new(r.x0.min(q.x), r.y0.min(q.y), r.x1.max(q.x), r.y1.max(q.y)),
-        )
+fn touching(a: kurbo::Rect, b: kurbo::Rect) -> bool {
+    a.x0 <= b.x1 && b.x0 <= a.x1 && a.y0 <= b.y1 && b.y0 <= a.y1
+}
+
+/// For two pieces joined at both ends, split each in half so every pair shares at most one joint.
+fn halves_meet(a: Piece, b: Piece, size: f64) -> bool {
+    let half = |p: Piece| {
+        let m = 0.5 * (p.t0 + p.t1);
+        [Piece { t1: m, ..p }, Piece { t0: m, ..p }]
     };
-    if bb(a).intersect(bb(b)).is_zero_area() && !bb(a).overlaps(bb(b)) {
-        return false;
+    let (ha, hb) = (half(a), half(b));
+    let start = a.seg.eval(a.t0);
+    let end = a.seg.eval(a.t1);
+    // a0-b1 share `start`, a1-b0 share `end`, a0-b0 and a1-b1 share nothing.
+    pieces_meet(ha[0], hb[1], Some(start), size)
+        || pieces_meet(ha[1], hb[0], Some(end), size)
+        || pieces_meet(ha[0], hb[0], None, size)
+        || pieces_meet(ha[1], hb[1], None, size)
+}
+
+/// Whether the outlines of two contours cross or touch.
+fn contours_meet(a: &Contour, b: &Contour) -> bool {
+    let size = a
+        .bounding_box()
+        .zip(b.bounding_box())
+        .map_or(0.0, |(x, y)| x.union(y).width().max(x.union(y).height()));
+    let (pa, pb) = (pieces(a, size), pieces(b, size));
+    let bb: Vec<kurbo::Rect> = pb.iter().map(pieces_box).collect();
+    pa.iter().any(|p| {
+        let bp = pieces_box(p);
+        pb.iter()
+            .zip(&bb)
+            .any(|(q, bq)| touching(bp, *bq) && pieces_meet(*p, *q, None, size))
+    })
+}
+
+/// Area with a non-zero winding number (em²), by scanlines through the middle of every band
+/// between vertex heights: exact for a polyline without crossings inside a band.
+pub(super) fn enclosed_area(poly: &Polyline) -> f64 {
+    let mut ys: Vec<f64> = poly.iter().map(|p| p.y).collect();
+    ys.sort_by(f64::total_cmp);
+    ys.dedup();
+    let mut area = 0.0;
+    let mut xs: Vec<(f64, i32)> = Vec::new();
+    for w in ys.windows(2) {
+        let y = 0.5 * (w[0] + w[1]);
+        xs.clear();
+        for (a, b) in edges(poly) {
+            if (a.y <= y) != (b.y <= y) {
+                xs.push((
+                    a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y),
+                    if b.y > a.y { 1 } else { -1 },
+                ));
+            }
+        }
+        xs.sort_by(|p, q| p.0.total_cmp(&q.0));
+        let mut winding = 0;
+        for pair in xs.windows(2) {
+            winding += pair[0].1;
+            if winding != 0 {
+                area += (pair[1].0 - pair[0].0) * (w[1] - w[0]);
+            }
+        }
     }
-    edges(a).any(|(p, q)| edges(b).any(|(r, s)| segments_cross(p, q, r, s)))
+    area
 }
 
 /// Finds a region where the winding number is even and non-zero (filled under non-zero, empty
 /// under even-odd) and returns the contours that wind around it, 0-based. When `only_crossing` is
 /// set, such a region counts only if the contours around it cross each other (true overlaps, not
 /// nested counters).
-pub(super) fn fill_rule_difference(polys: &[Polyline], only_crossing: bool) -> Option<Vec<usize>> {
+pub(super) fn fill_rule_difference(
+    contours: &[Contour],
+    polys: &[Polyline],
+    only_crossing: bool,
+) -> Option<Vec<usize>> {
     let mut ys: Vec<f64> = polys.iter().flatten().map(|p| p.y).collect();
     ys.sort_by(f64::total_cmp);
     ys.dedup();
@@ -152,7 +286,7 @@ pub(super) fn fill_rule_difference(polys: &[Polyline], only_crossing: bool) -> O
                     || around.iter().enumerate().any(|(i, &a)| {
                         around[i + 1..]
                             .iter()
-                            .any(|&b| boundaries_cross(&polys[a], &polys[b]))
+                            .any(|&b| contours_meet(&contours[a], &contours[b]))
                     });
                 if !only_crossing || crossing_pair {
                     return Some(around);

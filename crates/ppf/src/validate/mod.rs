@@ -260,22 +260,12 @@ pub fn check_font(font: &Font, map: &FontSourceMap) -> Vec<Diagnostic> {
         }
         let polys: Vec<geometry::Polyline> = glyph.contours.iter().map(geometry::flatten).collect();
         for (ci, (contour, cspans)) in glyph.contours.iter().zip(&spans.contours).enumerate() {
-            // A bow tie has zero net area but encloses some: report the crossing, not the area.
-            if geometry::self_intersects(&polys[ci]) {
-                out.push(Diagnostic::warning(
-                    "W0105",
-                    Some(name),
-                    format!("glyph '{name}' contour {} crosses itself", ci + 1),
-                    cspans.count,
-                    1,
-                ));
-                continue;
-            }
-            let area = contour.signed_area();
+            // Zero area first: a contour folded onto itself also "meets itself". A bow tie has
+            // zero net area but encloses some, so the enclosed area decides, not the signed one.
             let scale = contour
                 .bounding_box()
                 .map_or(0.0, |b| b.width().max(b.height()));
-            if scale == 0.0 || area.abs() <= 1e-12 * scale * scale {
+            if scale == 0.0 || geometry::enclosed_area(&polys[ci]) <= 1e-9 * scale * scale {
                 out.push(Diagnostic::warning(
                     "W0104",
                     Some(name),
@@ -283,11 +273,24 @@ pub fn check_font(font: &Font, map: &FontSourceMap) -> Vec<Diagnostic> {
                     cspans.count,
                     1,
                 ));
+            } else if geometry::contour_self_intersects(contour) {
+                out.push(Diagnostic::warning(
+                    "W0105",
+                    Some(name),
+                    format!(
+                        "glyph '{name}' contour {} crosses or touches itself",
+                        ci + 1
+                    ),
+                    cspans.count,
+                    1,
+                ));
             }
         }
-        if let Some(contours) =
-            geometry::fill_rule_difference(&polys, font.info.fill_rule == crate::FillRule::EvenOdd)
-        {
+        if let Some(contours) = geometry::fill_rule_difference(
+            &glyph.contours,
+            &polys,
+            font.info.fill_rule == crate::FillRule::EvenOdd,
+        ) {
             let list = contours
                 .iter()
                 .map(|c| (c + 1).to_string())
