@@ -203,7 +203,8 @@ fn summary() {
         let mut slow = Vec::new();
         let mut ratios = Vec::new();
         let mut scratch = Scratch::paper();
-        for w in &ws {
+        let timed = std::env::var("PRISM_BENCH_NO_TIMING").is_err();
+        for w in ws.iter().filter(|_| timed) {
             let a = ns_per_ray(w.rays.len(), || run_fast(w));
             let b = ns_per_ray(w.rays.len(), || run_ref(w, &mut scratch));
             fast.push(a);
@@ -267,7 +268,7 @@ fn summary() {
         );
         let pt = fs.pieces_tested as f64;
         println!(
-            "  fast path per ray: {:.1} runs tested ({:.1} culled by side, {:.1} by range, {:.1} sign-only), {:.1} pieces examined of {:.1}; of examined pieces: hull-rejected {:.1}%, resolved by range without solving {:.1}%, solved {:.1}% ({:.2} roots/ray, {:.1} iterations/root); rays rejected before the runs {:.1}%",
+            "  fast path per ray: {:.1} runs tested ({:.1} culled by side, {:.1} by range, {:.1} sign-only), {:.1} pieces examined of {:.1}; of examined pieces: hull-rejected {:.1}%, resolved by range without solving {:.1}%, solved {:.1}% ({:.2} roots/ray, {:.1} iterations/root); rays rejected before the runs {:.1}%; winding at the stretch start from the grid {:.1}% of rays (fallback to the line method {:.2}%)",
             fs.runs_visited as f64 / rays,
             fs.runs_culled_side as f64 / rays,
             fs.runs_culled_range as f64 / rays,
@@ -279,7 +280,9 @@ fn summary() {
             100.0 * fs.pieces_solved as f64 / pt,
             fs.roots as f64 / rays,
             fs.solver_iterations as f64 / fs.roots.max(1) as f64,
-            100.0 * fs.rays_rejected_early as f64 / rays
+            100.0 * fs.rays_rejected_early as f64 / rays,
+            100.0 * fs.rays_grid_winding as f64 / rays,
+            100.0 * fs.rays_grid_fallback as f64 / rays
         );
     }
 }
@@ -321,10 +324,13 @@ fn bench_kind(c: &mut Criterion, f: &Font, kind: Kind) {
     group.finish();
 }
 
-/// `PRISM_BENCH_LOOP=fast|reference`: only loop over one implementation for the first font (for
-/// `perf stat`), print the ray count and exit.
+/// `PRISM_BENCH_LOOP=fast|reference`: only loop over one implementation for the first font (or
+/// `PRISM_BENCH_FONT`; `PRISM_BENCH_FRONT` for the front workload, `PRISM_BENCH_PASSES=n` for a
+/// fixed number of passes, for callgrind), print the ray count and exit.
+/// `PRISM_BENCH_NO_TIMING`: the summary without timings (statistics only).
 fn profile_loop(which: &str) {
-    let Some(f) = font(FONTS[0]) else { return };
+    let name = std::env::var("PRISM_BENCH_FONT").unwrap_or_else(|_| FONTS[0].to_string());
+    let Some(f) = font(&name) else { return };
     let kind = if std::env::var("PRISM_BENCH_FRONT").is_ok() {
         Kind::Front
     } else {

@@ -153,11 +153,33 @@ pub(crate) fn intersect_local<S: Sink>(
         }
         Reach::Extent(lo, hi) => (lo, hi),
     };
+    // The winding at g_a from the grid when it is certified: then only the stretch itself is
+    // searched (and a ray entering through a cap inside the figure needs no search at all).
+    if a.is_finite() {
+        if let Some(grid) = &fig.grid {
+            let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);
+            let eta_g = 1.5 * grid.eta + 1e-12 * line.g_a.abs();
+            if let Some(w) = grid.winding(fig, p_a, &line, eta_g, sink) {
+                sink.count(|s| s.rays_grid_winding += 1);
+                let caps = Caps {
+                    t_lo,
+                    t_hi,
+                    lo_part,
+                    hi_part,
+                    start_cap,
+                    end_cap,
+                };
+                stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
+                return;
+            }
+            sink.count(|s| s.rays_grid_fallback += 1);
+        }
+    }
     // The winding at g_a needs every crossing on one side of it: take the shorter side.
     let forward = line.g_a - g_min <= g_max - line.g_b;
     let mut buf = CrossBuf::default();
     let mut run_line = directed(&line, forward, nearest);
-    let w_raw = fig.line_query(&mut run_line, &mut buf, sink);
+    let w_raw = fig.line_query::<true, _, _>(&mut run_line, &mut buf, sink);
     let fill = fig.fill_rule();
     let mut w = to_forward(w_raw, forward, &mut buf);
     let mut inside = fill.is_inside(w);
@@ -182,7 +204,7 @@ pub(crate) fn intersect_local<S: Sink>(
         }
         buf = CrossBuf::default();
         let mut full = directed(&line, forward, false);
-        let w_raw = fig.line_query(&mut full, &mut buf, sink);
+        let w_raw = fig.line_query::<true, _, _>(&mut full, &mut buf, sink);
         w = to_forward(w_raw, forward, &mut buf);
         inside = fill.is_inside(w);
     }
@@ -205,6 +227,87 @@ pub(crate) fn intersect_local<S: Sink>(
             t: t_hi,
             entering: false,
             part: hi_part,
+        });
+    }
+}
+
+/// The cap planes of a query.
+struct Caps {
+    t_lo: f64,
+    t_hi: f64,
+    lo_part: HitPart,
+    hi_part: HitPart,
+    start_cap: bool,
+    end_cap: bool,
+}
+
+/// The walk when the winding `w` at the stretch start `g_a` is known: crossings are only searched
+/// inside the stretch (forward; nearest-hit queries shrink it to the first crossing found).
+#[allow(clippy::too_many_arguments)]
+#[inline]
+fn stretch_walk<S: Sink>(
+    fig: &PreparedFigure,
+    line: &Line,
+    mut w: i32,
+    k: f64,
+    caps: &Caps,
+    nearest: bool,
+    sink: &mut S,
+    mut emit: impl FnMut(Hit) -> bool,
+) {
+    let fill = fig.fill_rule();
+    let mut inside = fill.is_inside(w);
+    if inside
+        && caps.start_cap
+        && !emit(Hit {
+            t: caps.t_lo,
+            entering: true,
+            part: caps.lo_part,
+        })
+    {
+        return;
+    }
+    let w_start = w;
+    let mut buf = CrossBuf::default();
+    let mut run_line = Line {
+        shrink: if nearest { Shrink::Lower } else { Shrink::Off },
+        ..*line
+    };
+    fig.line_query::<false, _, _>(&mut run_line, &mut buf, sink);
+    if nearest && !buf.as_mut_slice().is_empty() {
+        let xs = buf.as_mut_slice();
+        sort_by_g(xs);
+        if let Some(hit) = group_flip(fig, xs, 0, &mut w, &mut inside, k).1 {
+            emit(hit);
+            return;
+        }
+        // The first crossings cancel: collect them all.
+        buf = CrossBuf::default();
+        let mut full = Line {
+            shrink: Shrink::Off,
+            ..*line
+        };
+        fig.line_query::<false, _, _>(&mut full, &mut buf, sink);
+        w = w_start;
+        inside = fill.is_inside(w);
+    }
+    let xs = buf.as_mut_slice();
+    sort_by_g(xs);
+    let mut i = 0;
+    while i < xs.len() {
+        let (next, hit) = group_flip(fig, xs, i, &mut w, &mut inside, k);
+        i = next;
+        if let Some(hit) = hit {
+            if !emit(hit) {
+                return;
+            }
+        }
+    }
+    if inside && caps.end_cap {
+        emit(Hit {
+            t: caps.t_hi,
+            entering: false,
+            part: caps.hi_part,
         });
     }
 }

@@ -12,6 +12,12 @@ pub struct FastStats {
     pub rays_rejected_early: u64,
     /// Rays whose projection is a single point (parallel to the extrusion): point-in-figure.
     pub rays_point_projection: u64,
+    /// Rays whose winding at the start of the needed stretch came from the grid (certified):
+    /// only the stretch itself is searched.
+    pub rays_grid_winding: u64,
+    /// Rays where the grid could not certify the winding (start point near the outline or in
+    /// a cell without a certified sample): the line method decides.
+    pub rays_grid_fallback: u64,
     /// Runs (boxes of up to 8 consecutive pieces) tested.
     pub runs_visited: u64,
     /// Runs whose box lies on one side of the projected line.
@@ -46,6 +52,8 @@ impl FastStats {
         self.rays += o.rays;
         self.rays_rejected_early += o.rays_rejected_early;
         self.rays_point_projection += o.rays_point_projection;
+        self.rays_grid_winding += o.rays_grid_winding;
+        self.rays_grid_fallback += o.rays_grid_fallback;
         self.runs_visited += o.runs_visited;
         self.runs_culled_side += o.runs_culled_side;
         self.runs_culled_range += o.runs_culled_range;

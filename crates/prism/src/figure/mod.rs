@@ -1,6 +1,7 @@
 //! The prepared figure: a glyph outline made ready for fast ray queries, built once per glyph
 //! and shared by every instance through `Arc`.
 
+pub(crate) mod grid;
 mod piece;
 pub(crate) mod query;
 mod runs;
@@ -27,6 +28,8 @@ pub struct PreparedFigure {
     pub(crate) piece_lo: Point,
     /// See `piece_lo`.
     pub(crate) piece_hi: Point,
+    /// Certified winding numbers by cell (`None` for an empty figure).
+    pub(crate) grid: Option<grid::Grid>,
 }
 
 impl PreparedFigure {
@@ -84,7 +87,7 @@ impl PreparedFigure {
                 .map(|r| r.hi.y)
                 .fold(f64::NEG_INFINITY, f64::max),
         );
-        Ok(PreparedFigure {
+        let mut fig = PreparedFigure {
             fill,
             bounds,
             segments,
@@ -93,7 +96,10 @@ impl PreparedFigure {
             verts,
             piece_lo,
             piece_hi,
-        })
+            grid: None,
+        };
+        fig.grid = grid::Grid::build(&fig);
+        Ok(fig)
     }
 
     /// Exact bounding box of the outline (Bézier extrema included), em units; `Rect::ZERO` for an
@@ -155,7 +161,7 @@ impl PreparedFigure {
             return 0;
         }
         let mut none = NoCrossings;
-        self.line_query(&mut line, &mut none, &mut ())
+        self.line_query::<true, _, _>(&mut line, &mut none, &mut ())
     }
 
     /// Number of monotone pieces the outline was split into.
@@ -175,6 +181,10 @@ impl PreparedFigure {
             + self.pieces.capacity() * std::mem::size_of::<piece::Piece>()
             + self.runs.capacity() * std::mem::size_of::<runs::Run>()
             + self.verts.capacity() * std::mem::size_of::<Point>()
+            + self
+                .grid
+                .as_ref()
+                .map_or(0, |g| g.memory_bytes() - std::mem::size_of::<grid::Grid>())
     }
 
     /// Exact `(min, max)` of `dir · p` over the outline (em units times |dir|); `(0, 0)` for an

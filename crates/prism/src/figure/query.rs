@@ -176,8 +176,9 @@ impl PreparedFigure {
     }
 
     /// Winding number at `g_a` (crossings with `g <= g_a` summed) and crossings in
-    /// `(g_a, g_b)` pushed (unsorted).
-    pub(crate) fn line_query<S: Sink, C: CrossingSink>(
+    /// `(g_a, g_b)` pushed (unsorted). Without `WINDING` the caller knows the winding at `g_a`
+    /// already: runs wholly before `g_a` are skipped and the returned number is meaningless.
+    pub(crate) fn line_query<const WINDING: bool, S: Sink, C: CrossingSink>(
         &self,
         line: &mut Line,
         out: &mut C,
@@ -202,9 +203,11 @@ impl PreparedFigure {
             if g_max <= line.g_a {
                 // Every crossing of the run lies before the stretch: the nets telescope.
                 sink.count(|s| s.runs_sign_only += 1);
-                let first = line.h(verts[v0]) >= 0.0;
-                let last = line.h(verts[v0 + n]) >= 0.0;
-                w0 += first as i32 - last as i32;
+                if WINDING {
+                    let first = line.h(verts[v0]) >= 0.0;
+                    let last = line.h(verts[v0 + n]) >= 0.0;
+                    w0 += first as i32 - last as i32;
+                }
                 continue;
             }
             let first = run.first as usize;
@@ -213,25 +216,54 @@ impl PreparedFigure {
             let mut h_prev = line.h(chain[0]);
             for (k, pc) in pieces.iter().enumerate() {
                 let h_next = line.h(chain[k + 1]);
-                // The common case inline: same class at both ends and (cubics) both ends
-                // farther from the line than the control points are from the chord.
-                let same = (h_prev >= 0.0) == (h_next >= 0.0);
-                if !same
-                    || (pc.cubic
-                        && (h_prev.abs() <= pc.hull_margin || h_next.abs() <= pc.hull_margin))
-                {
-                    let index = (first + k) as u32;
-                    w0 += piece_crossings(pc, index, h_prev, h_next, line, out, sink);
-                } else {
-                    sink.count(|s| {
-                        s.pieces_tested += 1;
-                        s.pieces_hull_rejected += 1;
-                    });
-                }
+                w0 += piece_step(pc, (first + k) as u32, h_prev, h_next, line, out, sink);
                 h_prev = h_next;
             }
         }
         w0
+    }
+
+    /// [`PreparedFigure::line_query`] over a list of pieces (a grid cell's).
+    #[inline]
+    pub(crate) fn pieces_query<S: Sink, C: CrossingSink>(
+        &self,
+        ids: &[u16],
+        line: &mut Line,
+        out: &mut C,
+        sink: &mut S,
+    ) -> i32 {
+        let mut w0 = 0;
+        for &id in ids {
+            let pc = &self.pieces[id as usize];
+            let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
+            w0 += piece_step(pc, id as u32, h0, h3, line, out, sink);
+        }
+        w0
+    }
+}
+
+/// One piece of a query given the values of `h` at its end points: the common case (same class
+/// at both ends and, for cubics, both ends farther from the line than the control points are
+/// from the chord) inline, the rest in [`piece_crossings`].
+#[inline(always)]
+pub(crate) fn piece_step<S: Sink, C: CrossingSink>(
+    pc: &Piece,
+    index: u32,
+    h_prev: f64,
+    h_next: f64,
+    line: &mut Line,
+    out: &mut C,
+    sink: &mut S,
+) -> i32 {
+    let same = (h_prev >= 0.0) == (h_next >= 0.0);
+    if !same || (pc.cubic && (h_prev.abs() <= pc.hull_margin || h_next.abs() <= pc.hull_margin)) {
+        piece_crossings(pc, index, h_prev, h_next, line, out, sink)
+    } else {
+        sink.count(|s| {
+            s.pieces_tested += 1;
+            s.pieces_hull_rejected += 1;
+        });
+        0
     }
 }
 

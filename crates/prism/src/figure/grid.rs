@@ -1,0 +1,357 @@
+//! A uniform grid over the figure's pieces (em units, glyph frame) for a certified winding
+//! number at the start of a ray's needed stretch, after Nehab & Hoppe (2008): every cell stores
+//! the winding number at a sample point far from the outline and the pieces that touch the
+//! cell, so the winding at a point `P` of the cell is the sample's winding minus the crossings
+//! of the short segment `P → sample` with those few pieces.
+//!
+//! Exactness: the ray queries decide everything on one line with one classification of the
+//! vertices; a winding found by another line agrees with it except when `P` lies within
+//! rounding of the outline. So the grid answer is only used when it is certified: no crossing of
+//! the segment, nor of the ray's own line, within `eta` (a relative tolerance, ~1e-6 of the
+//! figure) of `P`; otherwise the caller falls back to the line method. The samples are checked
+//! at load time to lie farther than several `eta` from the outline (subdivision distance bound).
+
+use arrayvec::ArrayVec;
+use kurbo::{CubicBez, ParamCurve, Point, Vec2};
+
+use super::piece::Piece;
+use super::query::{Crossing, CrossingSink, Line, Shrink};
+use super::PreparedFigure;
+use crate::stats::Sink;
+
+/// Relative tolerance (of the figure's size) within which a crossing is "near" a query point.
+const ETA_REL: f64 = 1e-6;
+/// Cells per piece aimed at (more cells: fewer pieces per cell, more memory).
+const CELLS_PER_PIECE: usize = 3;
+/// Most cells along one axis.
+const MAX_SIDE: usize = 48;
+/// Bits of `Cell::start` holding the id list start; the bits above hold the sample index.
+const START_MASK: u32 = (1 << SAMPLE_SHIFT) - 1;
+/// See `START_MASK`.
+const SAMPLE_SHIFT: u32 = 28;
+/// Marker of a cell without a certified sample.
+const UNCERTIFIED: i32 = i32::MIN;
+
+/// One cell: the winding at its sample point and where its piece ids start (low 28 bits) with
+/// the index of its sample offset (high bits).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Cell {
+    winding: i32,
+    start: u32,
+}
+
+/// The grid (see the module docs).
+#[derive(Clone, Debug)]
+pub(crate) struct Grid {
+    /// Lower corner of the grid (= the pieces' box), em.
+    lo: Point,
+    /// Upper corner, em.
+    hi: Point,
+    /// Cell size, em.
+    cell: Vec2,
+    /// Cells per em.
+    inv_cell: Vec2,
+    nx: u32,
+    ny: u32,
+    /// `nx * ny + 1` entries (the last one only closes the id list).
+    cells: Vec<Cell>,
+    /// Piece ids per cell.
+    ids: Vec<u16>,
+    /// Near-tolerance, em.
+    pub(crate) eta: f64,
+}
+
+/// Sample point offsets within a cell (fractions), tried in order: off the cell's centre so that
+/// round coordinates of font outlines do not fall on it.
+const SAMPLE_OFFSETS: [(f64, f64); 5] = [
+    (0.5371, 0.5213),
+    (0.2617, 0.2783),
+    (0.7639, 0.7411),
+    (0.2377, 0.7723),
+    (0.7821, 0.2269),
+];
+
+/// Crossings of a few pieces, flagging overflow.
+#[derive(Default)]
+struct Few {
+    v: ArrayVec<Crossing, 12>,
+    overflow: bool,
+}
+
+impl CrossingSink for Few {
+    #[inline]
+    fn push(&mut self, c: Crossing) {
+        if self.v.try_push(c).is_err() {
+            self.overflow = true;
+        }
+    }
+}
+
+impl Grid {
+    /// Builds the grid of a figure (whose pieces and line queries are ready). `None` when the
+    /// figure has no area to grid or too many pieces for 16-bit ids.
+    pub(crate) fn build(fig: &PreparedFigure) -> Option<Grid> {
+        let n = fig.pieces.len();
+        if n == 0 || n > u16::MAX as usize || n * MAX_SIDE * MAX_SIDE > START_MASK as usize {
+            return None;
+        }
+        let (lo, hi) = (fig.piece_lo, fig.piece_hi);
+        let size = hi - lo;
+        let scale = size.x.max(size.y);
+        if !(scale > 0.0 && scale.is_finite()) {
+            return None;
+        }
+        let eta = ETA_REL * scale;
+        // Roughly square cells, about CELLS_PER_PIECE per piece.
+        let target = (CELLS_PER_PIECE * n).clamp(4, MAX_SIDE * MAX_SIDE) as f64;
+        let (w, h) = (size.x.max(1e-3 * scale), size.y.max(1e-3 * scale));
+        let nx = ((target * w / h).sqrt().round() as usize).clamp(1, MAX_SIDE);
+        let ny = ((target / nx as f64).round() as usize).clamp(1, MAX_SIDE);
+        let cell = Vec2::new(size.x / nx as f64, size.y / ny as f64);
+        let inv_cell = Vec2::new(
+            if cell.x > 0.0 { 1.0 / cell.x } else { 0.0 },
+            if cell.y > 0.0 { 1.0 / cell.y } else { 0.0 },
+        );
+        // Cells are filled inflated: a query point may sit (by rounding, or by up to eta outside
+        // the box) just beyond its cell, and the ray-line check looks eta around it.
+        let pad = 4.0 * eta;
+        let mut cells = Vec::with_capacity(nx * ny + 1);
+        let mut ids = Vec::new();
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let c_lo = Point::new(
+                    lo.x + cell.x * ix as f64 - pad,
+                    lo.y + cell.y * iy as f64 - pad,
+                );
+                let c_hi = Point::new(
+                    lo.x + cell.x * (ix + 1) as f64 + pad,
+                    lo.y + cell.y * (iy + 1) as f64 + pad,
+                );
+                let start = ids.len() as u32;
+                for (k, pc) in fig.pieces.iter().enumerate() {
+                    if touches(pc, c_lo, c_hi) {
+                        ids.push(k as u16);
+                    }
+                }
+                let mut winding = UNCERTIFIED;
+                let mut which = 0u32;
+                for (i, (fx, fy)) in SAMPLE_OFFSETS.into_iter().enumerate() {
+                    let s = Point::new(
+                        lo.x + cell.x * (ix as f64 + fx),
+                        lo.y + cell.y * (iy as f64 + fy),
+                    );
+                    if fig.pieces.iter().all(|pc| far_from(pc, s, 16.0 * eta)) {
+                        winding = fig.winding_2d(s);
+                        which = i as u32;
+                        break;
+                    }
+                }
+                cells.push(Cell {
+                    winding,
+                    start: start | (which << SAMPLE_SHIFT),
+                });
+            }
+        }
+        cells.push(Cell {
+            winding: 0,
+            start: ids.len() as u32,
+        });
+        ids.shrink_to_fit();
+        Some(Grid {
+            lo,
+            hi,
+            cell,
+            inv_cell,
+            nx: nx as u32,
+            ny: ny as u32,
+            cells,
+            ids,
+            eta,
+        })
+    }
+
+    /// Heap and inline bytes.
+    pub(crate) fn memory_bytes(&self) -> usize {
+        std::mem::size_of::<Self>()
+            + self.cells.capacity() * std::mem::size_of::<Cell>()
+            + self.ids.capacity() * std::mem::size_of::<u16>()
+    }
+
+    /// The certified winding number at `p` (em), which must be the point at `g = line.g_a` of
+    /// the query line `line` (through the ray's projected origin), or `None` when `p` is too
+    /// near the outline (or its cell has no certified sample): then the caller uses the line
+    /// method. `eta_g` is the near-tolerance in units of `g` along `line`.
+    #[inline]
+    pub(crate) fn winding<S: Sink>(
+        &self,
+        fig: &PreparedFigure,
+        p: Point,
+        line: &Line,
+        eta_g: f64,
+        sink: &mut S,
+    ) -> Option<i32> {
+        let eta = self.eta;
+        if !(p.x >= self.lo.x - eta
+            && p.x <= self.hi.x + eta
+            && p.y >= self.lo.y - eta
+            && p.y <= self.hi.y + eta)
+        {
+            // Farther than eta from every piece (NaN lands here too, and is caught later).
+            return if p.is_finite() { Some(0) } else { None };
+        }
+        let ix = (((p.x - self.lo.x) * self.inv_cell.x) as u32).min(self.nx - 1);
+        let iy = (((p.y - self.lo.y) * self.inv_cell.y) as u32).min(self.ny - 1);
+        let k = (iy * self.nx + ix) as usize;
+        let cell = self.cells[k];
+        if cell.winding == UNCERTIFIED {
+            return None;
+        }
+        let ids = &self.ids
+            [(cell.start & START_MASK) as usize..(self.cells[k + 1].start & START_MASK) as usize];
+        if ids.is_empty() {
+            return Some(cell.winding);
+        }
+        // 1. No crossing of the ray's own line within eta of p.
+        let mut near = Line {
+            g_a: line.g_a - eta_g,
+            g_b: line.g_a + eta_g,
+            shrink: Shrink::Off,
+            ..*line
+        };
+        let mut few = Few::default();
+        fig.pieces_query(ids, &mut near, &mut few, sink);
+        if !few.v.is_empty() || few.overflow {
+            return None;
+        }
+        // 2. The segment p -> sample: its crossings give the winding difference.
+        let (fx, fy) = SAMPLE_OFFSETS[(cell.start >> SAMPLE_SHIFT) as usize];
+        let s = Point::new(
+            self.lo.x + self.cell.x * (ix as f64 + fx),
+            self.lo.y + self.cell.y * (iy as f64 + fy),
+        );
+        let d = s - p;
+        let m = d.x.abs().max(d.y.abs());
+        if m == 0.0 {
+            return Some(cell.winding);
+        }
+        let e = Vec2::new(d.x / m, d.y / m);
+        let g_s = e.dot(d);
+        let seg_eta = eta * 1.5;
+        let mut seg = Line {
+            o: p,
+            e,
+            g_a: -seg_eta,
+            g_b: g_s + seg_eta,
+            shrink: Shrink::Off,
+        };
+        fig.pieces_query(ids, &mut seg, &mut few, sink);
+        if few.overflow {
+            return None;
+        }
+        let mut acc = 0;
+        for c in &few.v {
+            if c.g <= seg_eta || c.g >= g_s - seg_eta {
+                return None;
+            }
+            acc += c.sign;
+        }
+        Some(cell.winding - acc)
+    }
+}
+
+/// Whether a piece may pass through the (inflated) cell box: box overlap, and for a line also
+/// the cell's corners not all strictly on one side of it.
+fn touches(pc: &Piece, c_lo: Point, c_hi: Point) -> bool {
+    let (lo, hi) = (pc.lo(), pc.hi());
+    if lo.x > c_hi.x || hi.x < c_lo.x || lo.y > c_hi.y || hi.y < c_lo.y {
+        return false;
+    }
+    if pc.cubic {
+        return true;
+    }
+    let d = pc.p[3] - pc.p[0];
+    let len = d.hypot();
+    let side = |q: Point| d.cross(q - pc.p[0]) / len;
+    let tol = 1e-9 * (c_hi - c_lo).hypot();
+    let v = [
+        side(c_lo),
+        side(Point::new(c_hi.x, c_lo.y)),
+        side(c_hi),
+        side(Point::new(c_lo.x, c_hi.y)),
+    ];
+    !(v.iter().all(|&x| x > tol) || v.iter().all(|&x| x < -tol))
+}
+
+/// Whether the piece stays farther than `margin` from `p` (a certified bound by subdivision of
+/// the control polygon's box; false when undecided).
+fn far_from(pc: &Piece, p: Point, margin: f64) -> bool {
+    if !pc.cubic {
+        let (a, b) = (pc.p[0], pc.p[3]);
+        let d = b - a;
+        let len2 = d.hypot2();
+        let s = if len2 > 0.0 {
+            ((p - a).dot(d) / len2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        return (a + d * s - p).hypot() > margin * 1.01;
+    }
+    fn rec(c: CubicBez, p: Point, margin: f64, depth: u32) -> bool {
+        let xs = [c.p0.x, c.p1.x, c.p2.x, c.p3.x];
+        let ys = [c.p0.y, c.p1.y, c.p2.y, c.p3.y];
+        let (x0, x1) = (
+            xs.iter().copied().fold(f64::INFINITY, f64::min),
+            xs.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        );
+        let (y0, y1) = (
+            ys.iter().copied().fold(f64::INFINITY, f64::min),
+            ys.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        );
+        let dx = (x0 - p.x).max(p.x - x1).max(0.0);
+        let dy = (y0 - p.y).max(p.y - y1).max(0.0);
+        if dx.hypot(dy) > margin * 1.01 {
+            return true;
+        }
+        if depth >= 24 {
+            return false;
+        }
+        let (a, b) = c.subdivide();
+        rec(a, p, margin, depth + 1) && rec(b, p, margin, depth + 1)
+    }
+    let c = CubicBez::new(pc.p[0], pc.p[1], pc.p[2], pc.p[3]);
+    rec(c, p, margin, 0)
+}
+
+#[cfg(test)]
+mod tests {
+    #[test]
+    #[ignore]
+    fn grid_stats() {
+        let path = concat!(
+            env!("CARGO_MANIFEST_DIR"),
+            "/../../../shared/rtrace/fonts/cupertin.ppf"
+        );
+        let Ok(text) = std::fs::read_to_string(path) else {
+            return;
+        };
+        let font = prismtext_ppf::parse_ppf(&text).unwrap();
+        let (mut cells, mut ids, mut nonempty, mut unc) = (0, 0, 0, 0);
+        for g in &font.glyphs {
+            let f = crate::PreparedFigure::new(g, prismtext_ppf::FillRule::EvenOdd).unwrap();
+            if let Some(gr) = &f.grid {
+                cells += gr.cells.len() - 1;
+                ids += gr.ids.len();
+                for k in 0..gr.cells.len() - 1 {
+                    let n = (gr.cells[k + 1].start & super::START_MASK)
+                        - (gr.cells[k].start & super::START_MASK);
+                    nonempty += (n > 0) as usize;
+                    unc += (gr.cells[k].winding == super::UNCERTIFIED) as usize;
+                }
+            }
+        }
+        println!(
+            "cells {cells} ids {ids} nonempty {nonempty} uncertified {unc} ids/nonempty {}",
+            ids as f64 / nonempty as f64
+        );
+    }
+}
