@@ -114,6 +114,27 @@ impl RayStats {
     }
 }
 
+/// Per-thread state of the tracing: ray counts and the shadow cache.
+pub struct TraceState<'w> {
+    /// Ray counts.
+    pub stats: RayStats,
+    /// Per light: the primitive that blocked its last shadow ray, if that ray was blocked.
+    /// Tested first by the next shadow ray toward the same light (neighbouring shadow rays are
+    /// usually blocked by the same glyph). Only the boolean answer is used, so the picture
+    /// does not depend on the cache (nor on the thread count).
+    occluders: Vec<Option<&'w dyn Shape>>,
+}
+
+impl<'w> TraceState<'w> {
+    /// Fresh state for a world.
+    pub fn new(world: &World) -> Self {
+        TraceState {
+            stats: RayStats::default(),
+            occluders: vec![None; world.lights.len()],
+        }
+    }
+}
+
 /// Refraction indices of the media a ray is inside, innermost last (air = 1 below the stack).
 #[derive(Clone, Copy, Debug)]
 struct Media {
@@ -188,9 +209,9 @@ impl<'w> Integrator<'w> {
 
     /// The colour seen along a camera ray; `seed` identifies the sample (for area-light
     /// jitter).
-    pub fn trace_primary(&self, ray: &Ray, seed: u64, stats: &mut RayStats) -> Rgb {
-        stats.primary += 1;
-        self.trace(ray, 0, 1.0, Media::AIR, seed, stats)
+    pub fn trace_primary(&self, ray: &Ray, seed: u64, st: &mut TraceState<'w>) -> Rgb {
+        st.stats.primary += 1;
+        self.trace(ray, 0, 1.0, Media::AIR, seed, st)
     }
 
     fn trace(
@@ -200,7 +221,7 @@ impl<'w> Integrator<'w> {
         weight: f64,
         media: Media,
         seed: u64,
-        stats: &mut RayStats,
+        st: &mut TraceState<'w>,
     ) -> Rgb {
         let world = self.world;
         let Some(hit) = world.root.intersect(ray, 0.0, f64::INFINITY) else {
@@ -251,10 +272,19 @@ impl<'w> Integrator<'w> {
                     continue;
                 }
                 if self.opts.shadows {
-                    stats.shadow += 1;
+                    st.stats.shadow += 1;
                     let (sray, tmax) = robust::spawn_to(s.p, s.p_err, ng, lp);
-                    if world.root.occluded(&sray, 0.0, tmax) {
-                        continue;
+                    if let Some(o) = st.occluders[li] {
+                        if o.occluded(&sray, 0.0, tmax) {
+                            continue;
+                        }
+                    }
+                    match world.root.occluder(&sray, 0.0, tmax) {
+                        Some(o) => {
+                            st.occluders[li] = Some(o);
+                            continue;
+                        }
+                        None => st.occluders[li] = None,
                     }
                 }
                 let att = world.attenuation.factor(dist);
@@ -286,17 +316,17 @@ impl<'w> Integrator<'w> {
             };
             match refract(dir, ns, n1 / n2) {
                 Some(t) => {
-                    stats.secondary += 1;
+                    st.stats.secondary += 1;
                     let r = robust::spawn(s.p, s.p_err, ng, t);
                     color += k.transmission
-                        * self.trace(&r, depth + 1, tw, media_t, hash64(seed ^ 0x7472), stats);
+                        * self.trace(&r, depth + 1, tw, media_t, hash64(seed ^ 0x7472), st);
                 }
                 None => refl_w += k.transmission,
             }
         }
         let rw = weight * refl_w.max_element();
         if rw > self.opts.min_weight {
-            stats.secondary += 1;
+            st.stats.secondary += 1;
             let rd = reflect(dir, ns);
             let rd = if rd.dot(ng) <= 0.0 {
                 reflect(dir, ng)
@@ -304,7 +334,7 @@ impl<'w> Integrator<'w> {
                 rd
             };
             let r = robust::spawn(s.p, s.p_err, ng, rd);
-            color += refl_w * self.trace(&r, depth + 1, rw, media, hash64(seed ^ 0x7266), stats);
+            color += refl_w * self.trace(&r, depth + 1, rw, media, hash64(seed ^ 0x7266), st);
         }
         color
     }

@@ -28,5 +28,5 @@ mod world;
 pub use camera::Camera;
 pub use error::RenderError;
 pub use picture::Picture;
-pub use render::{render, RenderOptions, RenderStats};
+pub use render::{process_cpu_time, render, RenderOptions, RenderStats};
 pub use world::World;

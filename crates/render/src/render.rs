@@ -8,7 +8,7 @@ use std::time::{Duration, Instant};
 use rayon::prelude::*;
 
 use crate::error::RenderError;
-use crate::integrator::{Integrator, RayStats, TraceOptions};
+use crate::integrator::{Integrator, RayStats, TraceOptions, TraceState};
 use crate::picture::Picture;
 use crate::sampler::{AaOptions, TileSampler};
 use crate::world::World;
@@ -53,6 +53,8 @@ pub struct RenderStats {
     pub elapsed: Duration,
     /// Threads used.
     pub threads: usize,
+    /// CPU time of the whole process during the tracing (all threads; Linux only).
+    pub cpu: Option<Duration>,
 }
 
 impl RenderStats {
@@ -91,6 +93,7 @@ pub fn render(
     let (nx, ny) = (opts.width.div_ceil(ts), opts.height.div_ceil(ts));
     let total = (nx * ny) as usize;
     let done = AtomicUsize::new(0);
+    let cpu0 = process_cpu_time();
     let start = Instant::now();
     let tiles: Vec<(u32, u32, Vec<crate::material::Rgb>, RayStats)> = pool.install(|| {
         (0..total)
@@ -99,14 +102,17 @@ pub fn render(
                 let (tx, ty) = (i as u32 % nx, i as u32 / nx);
                 let (x0, y0) = (tx * ts, ty * ts);
                 let (x1, y1) = ((x0 + ts).min(opts.width), (y0 + ts).min(opts.height));
-                let mut stats = RayStats::default();
-                let px = sampler.tile(x0, y0, x1, y1, &mut stats);
+                let mut st = TraceState::new(world);
+                let px = sampler.tile(x0, y0, x1, y1, &mut st);
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
-                (x0, y0, px, stats)
+                (x0, y0, px, st.stats)
             })
             .collect()
     });
     let elapsed = start.elapsed();
+    let cpu = process_cpu_time()
+        .zip(cpu0)
+        .map(|(b, a)| b.saturating_sub(a));
     let mut pic = Picture::new(opts.width, opts.height);
     let mut rays = RayStats::default();
     for (x0, y0, px, stats) in tiles {
@@ -123,6 +129,20 @@ pub fn render(
             rays,
             elapsed,
             threads,
+            cpu,
         },
     ))
+}
+
+/// User + system CPU time of this process so far, from `/proc/self/stat` (Linux; `None`
+/// elsewhere). Resolution: one clock tick (10 ms).
+pub fn process_cpu_time() -> Option<Duration> {
+    let stat = std::fs::read_to_string("/proc/self/stat").ok()?;
+    // Fields after the parenthesised command name; utime and stime are fields 14 and 15.
+    let rest = &stat[stat.rfind(')')? + 2..];
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let utime: u64 = f.get(11)?.parse().ok()?;
+    let stime: u64 = f.get(12)?.parse().ok()?;
+    // The kernel reports USER_HZ ticks, 100 per second on every Linux platform.
+    Some(Duration::from_millis((utime + stime) * 10))
 }

@@ -4,7 +4,7 @@
 //! depth; the pixel is the area-weighted mean of its squares.
 
 use crate::camera::Camera;
-use crate::integrator::{hash64, Integrator, RayStats};
+use crate::integrator::{hash64, Integrator, TraceState};
 use crate::material::Rgb;
 
 /// Anti-aliasing settings.
@@ -26,26 +26,26 @@ impl Default for AaOptions {
 }
 
 /// Traces samples of one tile.
-pub(crate) struct TileSampler<'a> {
+pub(crate) struct TileSampler<'a, 'w> {
     pub cam: &'a Camera,
-    pub integrator: &'a Integrator<'a>,
+    pub integrator: &'a Integrator<'w>,
     pub width: u32,
     pub height: u32,
     pub aa: AaOptions,
 }
 
-impl TileSampler<'_> {
+impl<'w> TileSampler<'_, 'w> {
     /// The colour at image point (x, y) (pixels, y down). The sample's seed depends only on the
     /// point, so every thread computes the same value.
     #[inline]
-    fn sample(&self, x: f64, y: f64, stats: &mut RayStats) -> Rgb {
+    fn sample(&self, x: f64, y: f64, stats: &mut TraceState<'w>) -> Rgb {
         let ray = self.cam.ray(x, y, self.width, self.height);
         let seed = hash64(x.to_bits() ^ hash64(y.to_bits()));
         self.integrator.trace_primary(&ray, seed, stats)
     }
 
     /// Renders the pixels `[x0, x1) × [y0, y1)`, row-major.
-    pub fn tile(&self, x0: u32, y0: u32, x1: u32, y1: u32, stats: &mut RayStats) -> Vec<Rgb> {
+    pub fn tile(&self, x0: u32, y0: u32, x1: u32, y1: u32, stats: &mut TraceState<'w>) -> Vec<Rgb> {
         let (tw, th) = ((x1 - x0) as usize, (y1 - y0) as usize);
         let mut out = Vec::with_capacity(tw * th);
         if self.aa.level == 0 {
@@ -88,7 +88,7 @@ impl TileSampler<'_> {
         size: f64,
         c: [Rgb; 4],
         levels: u32,
-        stats: &mut RayStats,
+        stats: &mut TraceState<'w>,
     ) -> Rgb {
         let lo = c[0].min(c[1]).min(c[2]).min(c[3]);
         let hi = c[0].max(c[1]).max(c[2]).max(c[3]);

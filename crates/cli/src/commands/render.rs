@@ -145,9 +145,13 @@ pub(crate) fn trace_and_save(
     pic.save(output, enc)?;
     if !c.quiet {
         eprintln!(
-            "{}: {width}x{height} in {:.2} s, {} rays ({} camera, {} shadow, {} secondary), {:.2} Mrays/s, {} thread{}",
+            "{}: {width}x{height} in {:.2} s{}, {} rays ({} camera, {} shadow, {} secondary), {:.2} Mrays/s, {} thread{}",
             output.display(),
             stats.elapsed.as_secs_f64(),
+            stats
+                .cpu
+                .map(|c| format!(" (cpu {:.2} s)", c.as_secs_f64()))
+                .unwrap_or_default(),
             stats.rays.total(),
             stats.rays.primary,
             stats.rays.shadow,

@@ -1,40 +1,42 @@
-//! A bounding volume hierarchy built with the binned surface area heuristic. It is itself a
-//! [`Shape`] (a list of shapes is their union), so lists nest and the integrator holds one.
+//! A bounding volume hierarchy: built with the binned surface area heuristic as a binary tree
+//! ([`build`](super::build)), collapsed into 4-wide nodes with f32 boxes ([`wide`](super::wide))
+//! for traversal. It is itself a [`Shape`] (a list of shapes is their union), so lists nest and
+//! the integrator holds one.
 
 use glam::DVec3;
 
+use super::build::{build_node, BuildPrim, Node2};
+use super::wide::{collapse, next_down32, next_up32, Node4, WideRay, EMPTY};
 use crate::geometry::{Aabb, Ray};
 use crate::shape::{Hit, LocalSurface, MaterialId, Shape};
 
-const BINS: usize = 16;
-/// Leaves never hold more primitives than this (text: one glyph per leaf when SAH agrees).
-const MAX_LEAF: usize = 4;
-/// Cost of one traversal step relative to one primitive test.
-const TRAVERSAL_COST: f64 = 0.5;
+/// Traversal stack depth; deeper trees (degenerate input) recurse instead.
 const STACK: usize = 64;
-
-#[derive(Clone, Copy, Debug)]
-struct Node {
-    bounds: Aabb,
-    /// Leaf: index of the first primitive; interior: index of the second child (the first
-    /// child follows the node).
-    index: u32,
-    /// Number of primitives (0 for an interior node).
-    count: u16,
-    /// Split axis of an interior node.
-    axis: u8,
-}
 
 /// A BVH over owned shapes.
 pub struct Bvh {
-    nodes: Vec<Node>,
+    nodes: Vec<Node4>,
     prims: Vec<Box<dyn Shape>>,
+    bounds: Aabb,
 }
 
-struct BuildPrim {
-    bounds: Aabb,
-    centroid: DVec3,
-    index: usize,
+/// f64 → f32 rounded down (t_min) or up (t_max), keeping infinities.
+fn f32_down(x: f64) -> f32 {
+    let f = x as f32;
+    if (f as f64) > x {
+        next_down32(f)
+    } else {
+        f
+    }
+}
+
+fn f32_up(x: f64) -> f32 {
+    let f = x as f32;
+    if (f as f64) < x {
+        next_up32(f)
+    } else {
+        f
+    }
 }
 
 impl Bvh {
@@ -52,21 +54,17 @@ impl Bvh {
                 })
             })
             .collect();
-        let mut nodes = Vec::with_capacity(2 * build.len().max(1));
         if build.is_empty() {
-            nodes.push(Node {
-                bounds: Aabb::EMPTY,
-                index: 0,
-                count: 0,
-                axis: 0,
-            });
             return Bvh {
-                nodes,
+                nodes: collapse(&[]),
                 prims: Vec::new(),
+                bounds: Aabb::EMPTY,
             };
         }
+        let mut bin: Vec<Node2> = Vec::with_capacity(2 * build.len());
         let n = build.len();
-        build_node(&mut build, 0, n, &mut nodes);
+        build_node(&mut build, 0, n, &mut bin);
+        let bounds = bin[0].bounds;
         // Reorder the primitives to match the leaves.
         let mut slots: Vec<Option<Box<dyn Shape>>> = shapes.into_iter().map(Some).collect();
         let prims = build
@@ -77,10 +75,29 @@ impl Bvh {
                     .expect("each primitive is placed once")
             })
             .collect();
-        Bvh { nodes, prims }
+        Bvh {
+            nodes: collapse(&bin),
+            prims,
+            bounds,
+        }
     }
 
-    /// Number of nodes (for statistics).
+    /// The primitive (a direct member of this BVH) that blocks the ray in `(t_min, t_max)`, if
+    /// any: shadow rays remember it and test it first next time.
+    pub fn occluder(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<&dyn Shape> {
+        let mut hit = None;
+        self.traverse(ray, t_min, t_max, |p, t_max| {
+            if p.occluded(ray, t_min, t_max) {
+                hit = Some(p);
+                None
+            } else {
+                Some(t_max)
+            }
+        });
+        hit
+    }
+
+    /// Number of (4-wide) nodes (for statistics).
     pub fn node_count(&self) -> usize {
         self.nodes.len()
     }
@@ -90,8 +107,9 @@ impl Bvh {
         &self.prims
     }
 
-    /// Visits the leaves whose boxes the ray meets within `(t_min, t_max)`, near first;
+    /// Visits the leaves whose boxes the ray meets within `(t_min, t_max)`, nearest box first;
     /// `visit(prim, t_max)` returns the new `t_max` (shrinks for closest-hit) or `None` to stop.
+    /// Pushed subtrees keep their entry distance and are skipped once a closer hit is known.
     #[inline]
     fn traverse<'a>(
         &'a self,
@@ -103,167 +121,94 @@ impl Bvh {
         if self.prims.is_empty() {
             return;
         }
-        let inv = DVec3::ONE / ray.dir;
-        let neg = [ray.dir.x < 0.0, ray.dir.y < 0.0, ray.dir.z < 0.0];
-        let mut stack = [0u32; STACK];
-        let mut sp = 0usize;
-        let mut node = 0usize;
-        loop {
+        let q = WideRay::new(ray);
+        let tmin32 = f32_down(t_min);
+        let mut stack_node = [0u32; STACK];
+        let mut stack_t = [0f32; STACK];
+        stack_t[0] = f32::NEG_INFINITY;
+        let mut sp = 1usize;
+        while sp > 0 {
+            sp -= 1;
+            let (node, t_enter) = (stack_node[sp] as usize, stack_t[sp]);
+            let tmax32 = f32_up(t_max);
+            if t_enter > tmax32 {
+                continue;
+            }
             let nd = &self.nodes[node];
-            if nd.bounds.hit_interval(ray, inv, t_min, t_max).is_some() {
-                if nd.count > 0 {
-                    let first = nd.index as usize;
-                    for p in &self.prims[first..first + nd.count as usize] {
+            let t = q.test(nd, tmin32, tmax32);
+            // Hit lanes, sorted by entry distance (at most four: insertion sort).
+            let mut order = [(0usize, 0f32); 4];
+            let mut n = 0;
+            for (l, &tl) in t.iter().enumerate() {
+                if tl != f32::INFINITY && nd.child[l] != EMPTY {
+                    let mut i = n;
+                    while i > 0 && order[i - 1].1 > tl {
+                        order[i] = order[i - 1];
+                        i -= 1;
+                    }
+                    order[i] = (l, tl);
+                    n += 1;
+                }
+            }
+            // Leaves first, nearest first; interior children pushed far-to-near.
+            for &(l, _) in &order[..n] {
+                let count = nd.count[l] as usize;
+                if count > 0 {
+                    let first = nd.child[l] as usize;
+                    for p in &self.prims[first..first + count] {
                         match visit(p.as_ref(), t_max) {
                             Some(t) => t_max = t,
                             None => return,
                         }
                     }
-                } else {
-                    // Visit the near child first.
-                    let (near, far) = if neg[nd.axis as usize] {
-                        (nd.index as usize, node + 1)
-                    } else {
-                        (node + 1, nd.index as usize)
-                    };
-                    if sp < STACK {
-                        stack[sp] = far as u32;
-                        sp += 1;
-                        node = near;
-                        continue;
-                    }
-                    // Depth beyond the stack (cannot happen with SAH on sane input): fall
-                    // back to visiting both subtrees recursively.
-                    self.traverse_from(near, ray, t_min, &mut t_max, &mut visit);
-                    self.traverse_from(far, ray, t_min, &mut t_max, &mut visit);
                 }
             }
-            if sp == 0 {
-                return;
+            for &(l, tl) in order[..n].iter().rev() {
+                if nd.count[l] == 0 {
+                    if sp < STACK {
+                        stack_node[sp] = nd.child[l];
+                        stack_t[sp] = tl;
+                        sp += 1;
+                    } else {
+                        self.traverse_from(nd.child[l] as usize, &q, t_min, &mut t_max, &mut visit);
+                    }
+                }
             }
-            sp -= 1;
-            node = stack[sp] as usize;
         }
     }
 
+    /// Recursive traversal for subtrees deeper than the stack.
     fn traverse_from<'a>(
         &'a self,
         node: usize,
-        ray: &Ray,
+        q: &WideRay,
         t_min: f64,
         t_max: &mut f64,
         visit: &mut impl FnMut(&'a dyn Shape, f64) -> Option<f64>,
     ) {
-        let inv = DVec3::ONE / ray.dir;
         let nd = &self.nodes[node];
-        if nd.bounds.hit_interval(ray, inv, t_min, *t_max).is_none() {
-            return;
-        }
-        if nd.count > 0 {
-            let first = nd.index as usize;
-            for p in &self.prims[first..first + nd.count as usize] {
-                if let Some(t) = visit(p.as_ref(), *t_max) {
-                    *t_max = t;
+        let t = q.test(nd, f32_down(t_min), f32_up(*t_max));
+        for l in 0..4 {
+            if t[l] == f32::INFINITY || nd.child[l] == EMPTY {
+                continue;
+            }
+            if nd.count[l] > 0 {
+                let first = nd.child[l] as usize;
+                for p in &self.prims[first..first + nd.count[l] as usize] {
+                    if let Some(t) = visit(p.as_ref(), *t_max) {
+                        *t_max = t;
+                    }
                 }
-            }
-        } else {
-            self.traverse_from(node + 1, ray, t_min, t_max, visit);
-            self.traverse_from(nd.index as usize, ray, t_min, t_max, visit);
-        }
-    }
-}
-
-fn build_node(prims: &mut [BuildPrim], start: usize, end: usize, nodes: &mut Vec<Node>) -> usize {
-    let me = nodes.len();
-    let slice = &prims[start..end];
-    let bounds = slice.iter().fold(Aabb::EMPTY, |b, p| b.union(&p.bounds));
-    nodes.push(Node {
-        bounds,
-        index: start as u32,
-        count: (end - start) as u16,
-        axis: 0,
-    });
-    let n = end - start;
-    if n == 1 {
-        return me;
-    }
-    let cb = slice
-        .iter()
-        .fold(Aabb::EMPTY, |b, p| b.union_point(p.centroid));
-    let axis = cb.longest_axis();
-    let (lo, hi) = (cb.min[axis], cb.max[axis]);
-    let mid;
-    if hi - lo <= 0.0 || !(hi - lo).is_finite() {
-        // All centroids coincide: split in the middle of the list.
-        if n <= MAX_LEAF {
-            return me;
-        }
-        mid = start + n / 2;
-    } else {
-        // Binned SAH along the longest centroid axis.
-        let mut bin_bounds = [Aabb::EMPTY; BINS];
-        let mut bin_count = [0usize; BINS];
-        let scale = BINS as f64 / (hi - lo);
-        let bin_of = |c: f64| (((c - lo) * scale) as usize).min(BINS - 1);
-        for p in slice {
-            let b = bin_of(p.centroid[axis]);
-            bin_count[b] += 1;
-            bin_bounds[b] = bin_bounds[b].union(&p.bounds);
-        }
-        let mut left_area = [0.0; BINS];
-        let mut left_count = [0usize; BINS];
-        let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
-        for i in 0..BINS {
-            acc = acc.union(&bin_bounds[i]);
-            cnt += bin_count[i];
-            left_area[i] = acc.surface_area();
-            left_count[i] = cnt;
-        }
-        let (mut best, mut best_cost) = (0, f64::INFINITY);
-        let (mut acc, mut cnt) = (Aabb::EMPTY, 0);
-        for i in (1..BINS).rev() {
-            acc = acc.union(&bin_bounds[i]);
-            cnt += bin_count[i];
-            let cost =
-                left_area[i - 1] * left_count[i - 1] as f64 + acc.surface_area() * cnt as f64;
-            if cost < best_cost && left_count[i - 1] > 0 && cnt > 0 {
-                best_cost = cost;
-                best = i;
+            } else {
+                self.traverse_from(nd.child[l] as usize, q, t_min, t_max, visit);
             }
         }
-        let area = bounds.surface_area();
-        let leaf_cost = n as f64;
-        let split_cost = TRAVERSAL_COST + if area > 0.0 { best_cost / area } else { 0.0 };
-        if n <= MAX_LEAF && leaf_cost <= split_cost {
-            return me;
-        }
-        if best == 0 {
-            mid = start + n / 2;
-            prims[start..end].select_nth_unstable_by(n / 2, |a, b| {
-                a.centroid[axis].total_cmp(&b.centroid[axis])
-            });
-        } else {
-            let mut i = start;
-            for j in start..end {
-                if bin_of(prims[j].centroid[axis]) < best {
-                    prims.swap(i, j);
-                    i += 1;
-                }
-            }
-            mid = i;
-        }
     }
-    build_node(prims, start, mid, nodes);
-    let right = build_node(prims, mid, end, nodes);
-    nodes[me].index = right as u32;
-    nodes[me].count = 0;
-    nodes[me].axis = axis as u8;
-    me
 }
 
 impl Shape for Bvh {
     fn bounds(&self) -> Aabb {
-        self.nodes[0].bounds
+        self.bounds
     }
 
     fn intersect<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit<'a>> {
@@ -353,7 +298,7 @@ impl Shape for Bvh {
 
     fn memory_bytes(&self) -> usize {
         std::mem::size_of::<Self>()
-            + self.nodes.capacity() * std::mem::size_of::<Node>()
+            + self.nodes.capacity() * std::mem::size_of::<Node4>()
             + self.prims.capacity() * std::mem::size_of::<Box<dyn Shape>>()
             + self.prims.iter().map(|p| p.memory_bytes()).sum::<usize>()
     }

@@ -1,5 +1,7 @@
 //! Acceleration structures.
 
+mod build;
 mod bvh;
+mod wide;
 
 pub use bvh::Bvh;
