@@ -169,7 +169,7 @@ pub(crate) fn intersect_local<S: Sink>(
                     start_cap,
                     end_cap,
                 };
-                stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
+                stretch_walk(fig, &line, (g_min, g_max), w, k, &caps, nearest, sink, emit);
                 return;
             }
             sink.count(|s| s.rays_grid_fallback += 1);
@@ -248,6 +248,7 @@ struct Caps {
 fn stretch_walk<S: Sink>(
     fig: &PreparedFigure,
     line: &Line,
+    extent: (f64, f64),
     mut w: i32,
     k: f64,
     caps: &Caps,
@@ -273,7 +274,7 @@ fn stretch_walk<S: Sink>(
         shrink: if nearest { Shrink::Lower } else { Shrink::Off },
         ..*line
     };
-    fig.line_query::<false, _, _>(&mut run_line, &mut buf, sink);
+    stretch_query(fig, &mut run_line, extent, &mut buf, sink);
     if nearest && !buf.as_mut_slice().is_empty() {
         let xs = buf.as_mut_slice();
         sort_by_g(xs);
@@ -287,7 +288,7 @@ fn stretch_walk<S: Sink>(
             shrink: Shrink::Off,
             ..*line
         };
-        fig.line_query::<false, _, _>(&mut full, &mut buf, sink);
+        stretch_query(fig, &mut full, extent, &mut buf, sink);
         w = w_start;
         inside = fill.is_inside(w);
     }
@@ -309,6 +310,24 @@ fn stretch_walk<S: Sink>(
             entering: false,
             part: caps.hi_part,
         });
+    }
+}
+
+/// Crossings in the stretch by the grid walk, or by the runs for very large figures.
+#[inline]
+fn stretch_query<S: Sink>(
+    fig: &PreparedFigure,
+    line: &mut Line,
+    extent: (f64, f64),
+    buf: &mut CrossBuf,
+    sink: &mut S,
+) {
+    let done = fig
+        .grid
+        .as_ref()
+        .is_some_and(|g| g.stretch_query(fig, line, extent, buf, sink));
+    if !done {
+        fig.line_query::<false, _, _>(line, buf, sink);
     }
 }
 

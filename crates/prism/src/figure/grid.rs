@@ -15,7 +15,7 @@ use arrayvec::ArrayVec;
 use kurbo::{CubicBez, ParamCurve, Point, Vec2};
 
 use super::piece::Piece;
-use super::query::{Crossing, CrossingSink, Line, Shrink};
+use super::query::{piece_crossings, piece_step, Crossing, CrossingSink, Line, Shrink};
 use super::PreparedFigure;
 use crate::stats::Sink;
 
@@ -212,14 +212,25 @@ impl Grid {
             return Some(cell.winding);
         }
         // 1. No crossing of the ray's own line within eta of p.
+        let (g_lo, g_hi) = (line.g_a - eta_g, line.g_a + eta_g);
         let mut near = Line {
-            g_a: line.g_a - eta_g,
-            g_b: line.g_a + eta_g,
+            g_a: g_lo,
+            g_b: g_hi,
             shrink: Shrink::Off,
             ..*line
         };
         let mut few = Few::default();
-        fig.pieces_query(ids, &mut near, &mut few, sink);
+        for &id in ids {
+            let pc = &fig.pieces[id as usize];
+            // Only pieces whose box's g-range meets the window can cross there (the same
+            // bound piece_crossings clamps its crossings to).
+            let (g_min, g_max) = near.box_g(pc.lo(), pc.hi());
+            if g_max < g_lo || g_min > g_hi {
+                continue;
+            }
+            let (h0, h3) = (near.h(pc.p[0]), near.h(pc.p[3]));
+            piece_step(pc, id as u32, h0, h3, &mut near, &mut few, sink);
+        }
         if !few.v.is_empty() || few.overflow {
             return None;
         }
@@ -244,18 +255,151 @@ impl Grid {
             g_b: g_s + seg_eta,
             shrink: Shrink::Off,
         };
-        fig.pieces_query(ids, &mut seg, &mut few, sink);
-        if few.overflow {
-            return None;
-        }
         let mut acc = 0;
-        for c in &few.v {
-            if c.g <= seg_eta || c.g >= g_s - seg_eta {
+        for &id in ids {
+            let pc = &fig.pieces[id as usize];
+            let (h0, h3) = (seg.h(pc.p[0]), seg.h(pc.p[3]));
+            let (c0, c3) = (h0 >= 0.0, h3 >= 0.0);
+            if c0 == c3 && (!pc.cubic || (h0.abs() > pc.hull_margin && h3.abs() > pc.hull_margin)) {
+                continue; // hull rejection: no crossing at all
+            }
+            let (gx0, gx3) = (e.x * (pc.p[0].x - p.x), e.x * (pc.p[3].x - p.x));
+            let (gy0, gy3) = (e.y * (pc.p[0].y - p.y), e.y * (pc.p[3].y - p.y));
+            let g_min = gx0.min(gx3) + gy0.min(gy3);
+            let g_max = gx0.max(gx3) + gy0.max(gy3);
+            if g_min > seg_eta && g_max < g_s - seg_eta {
+                // Every crossing lies well inside the segment: their signs sum to the net.
+                acc += c0 as i32 - c3 as i32;
+                continue;
+            }
+            if g_max < -seg_eta || g_min > g_s + seg_eta {
+                continue;
+            }
+            few.v.clear();
+            piece_crossings(pc, id as u32, h0, h3, &mut seg, &mut few, sink);
+            if few.overflow {
                 return None;
             }
-            acc += c.sign;
+            for c in &few.v {
+                if c.g <= seg_eta || c.g >= g_s - seg_eta {
+                    return None;
+                }
+                acc += c.sign;
+            }
         }
         Some(cell.winding - acc)
+    }
+}
+
+impl Grid {
+    /// The crossings of the needed stretch `(line.g_a, line.g_b)` (pushed, unsorted; those at or
+    /// before `g_a` are dropped: the caller knows the winding there), found by walking the
+    /// cells the line's stretch passes through in ray order, each piece tested once. With
+    /// `Shrink::Lower` the walk stops once no unvisited cell can hold a crossing before the
+    /// first one found. `(g_fig_lo, g_fig_hi)` is the figure box's extent along the line.
+    /// Returns false (nothing done) when the figure has too many pieces for the visited mask.
+    #[inline]
+    pub(crate) fn stretch_query<S: Sink, C: CrossingSink>(
+        &self,
+        fig: &PreparedFigure,
+        line: &mut Line,
+        (g_fig_lo, g_fig_hi): (f64, f64),
+        out: &mut C,
+        sink: &mut S,
+    ) -> bool {
+        if fig.pieces.len() > 128 {
+            return false;
+        }
+        let pad = 4.0 * self.eta;
+        // Dominant axis u (|e_u| == 1), the other v.
+        let xdom = line.e.x.abs() >= line.e.y.abs();
+        let pick = |p: Point| if xdom { (p.x, p.y) } else { (p.y, p.x) };
+        let (o_u, o_v) = pick(line.o);
+        let (e_u, e_v) = if xdom {
+            (line.e.x, line.e.y)
+        } else {
+            (line.e.y, line.e.x)
+        };
+        let (lo_u, lo_v) = pick(self.lo);
+        let (cell_u, _) = if xdom {
+            (self.cell.x, self.cell.y)
+        } else {
+            (self.cell.y, self.cell.x)
+        };
+        let (inv_u, inv_v) = if xdom {
+            (self.inv_cell.x, self.inv_cell.y)
+        } else {
+            (self.inv_cell.y, self.inv_cell.x)
+        };
+        let (n_u, n_v) = if xdom {
+            (self.nx, self.ny)
+        } else {
+            (self.ny, self.nx)
+        };
+        let ee = line.e.dot(line.e);
+        // u(g) = o_u + e_u g / ee; g(u) = (u - o_u) ee / e_u.
+        let g0 = line.g_a.max(g_fig_lo);
+        let g1 = line.g_b.min(g_fig_hi);
+        if !(g0 <= g1) {
+            return true;
+        }
+        let (u0, u1) = (o_u + e_u * (g0 / ee), o_u + e_u * (g1 / ee));
+        let (ua, ub) = (u0.min(u1) - pad, u0.max(u1) + pad);
+        let col = |u: f64| (((u - lo_u) * inv_u).max(0.0) as u32).min(n_u - 1);
+        let row = |v: f64| (((v - lo_v) * inv_v).max(0.0) as u32).min(n_v - 1);
+        let forward = e_u > 0.0;
+        let (c_first, c_last) = if forward {
+            (col(ua), col(ub))
+        } else {
+            (col(ub), col(ua))
+        };
+        let slope = e_v / e_u;
+        let pad_g = 1.5 * pad + 1e-12 * (g0.abs().max(g1.abs()));
+        let mut mask: u128 = 0;
+        let mut c = c_first;
+        loop {
+            // The column's u-interval (padded) within the stretch, and the rows the line
+            // covers there.
+            let cu0 = (lo_u + cell_u * c as f64 - pad).max(ua);
+            let cu1 = (lo_u + cell_u * (c + 1) as f64 + pad).min(ub);
+            let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
+            let (r0, r1) = (row(va.min(vb) - pad), row(va.max(vb) + pad));
+            for r in r0..=r1 {
+                let k = if xdom {
+                    r * self.nx + c
+                } else {
+                    c * self.nx + r
+                } as usize;
+                let ids = &self.ids[(self.cells[k].start & START_MASK) as usize
+                    ..(self.cells[k + 1].start & START_MASK) as usize];
+                sink.count(|s| s.grid_cells_visited += 1);
+                for &id in ids {
+                    let bit = 1u128 << id;
+                    if mask & bit != 0 {
+                        continue;
+                    }
+                    mask |= bit;
+                    let pc = &fig.pieces[id as usize];
+                    let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
+                    piece_step(pc, id as u32, h0, h3, line, out, sink);
+                }
+            }
+            if c == c_last {
+                break;
+            }
+            // Past the column's far edge every unvisited piece's crossings lie at g beyond it.
+            let far_u = lo_u + cell_u * (if forward { c + 1 } else { c }) as f64;
+            let g_far = (far_u - o_u) * ee / e_u;
+            if line.g_b <= g_far - pad_g {
+                break;
+            }
+            if forward {
+                c += 1;
+            } else {
+                c -= 1;
+            }
+        }
+        true
     }
 }
 
@@ -267,7 +411,12 @@ fn touches(pc: &Piece, c_lo: Point, c_hi: Point) -> bool {
         return false;
     }
     if pc.cubic {
-        return true;
+        return cubic_touches(
+            CubicBez::new(pc.p[0], pc.p[1], pc.p[2], pc.p[3]),
+            c_lo,
+            c_hi,
+            0,
+        );
     }
     let d = pc.p[3] - pc.p[0];
     let len = d.hypot();
@@ -280,6 +429,25 @@ fn touches(pc: &Piece, c_lo: Point, c_hi: Point) -> bool {
         side(Point::new(c_lo.x, c_hi.y)),
     ];
     !(v.iter().all(|&x| x > tol) || v.iter().all(|&x| x < -tol))
+}
+
+/// Whether a cubic may pass through a box: its control points' box (which holds the curve)
+/// overlaps the box, refined by subdivision (conservative: true when undecided).
+fn cubic_touches(c: CubicBez, c_lo: Point, c_hi: Point, depth: u32) -> bool {
+    let xs = [c.p0.x, c.p1.x, c.p2.x, c.p3.x];
+    let ys = [c.p0.y, c.p1.y, c.p2.y, c.p3.y];
+    let x0 = xs.iter().copied().fold(f64::INFINITY, f64::min);
+    let x1 = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let y0 = ys.iter().copied().fold(f64::INFINITY, f64::min);
+    let y1 = ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    if x0 > c_hi.x || x1 < c_lo.x || y0 > c_hi.y || y1 < c_lo.y {
+        return false;
+    }
+    if depth >= 10 || (x0 >= c_lo.x && x1 <= c_hi.x && y0 >= c_lo.y && y1 <= c_hi.y) {
+        return true;
+    }
+    let (a, b) = c.subdivide();
+    cubic_touches(a, c_lo, c_hi, depth + 1) || cubic_touches(b, c_lo, c_hi, depth + 1)
 }
 
 /// Whether the piece stays farther than `margin` from `p` (a certified bound by subdivision of

@@ -88,13 +88,15 @@ fn next_down(x: f64) -> f64 {
 }
 
 impl Line {
+    /// Signed distance across the line (times |e|).
     #[inline(always)]
-    fn h(&self, p: Point) -> f64 {
+    pub(crate) fn h(&self, p: Point) -> f64 {
         self.e.x * (p.y - self.o.y) - self.e.y * (p.x - self.o.x)
     }
 
+    /// Position along the line (times |e|).
     #[inline(always)]
-    fn g(&self, p: Point) -> f64 {
+    pub(crate) fn g(&self, p: Point) -> f64 {
         self.e.x * (p.x - self.o.x) + self.e.y * (p.y - self.o.y)
     }
 
@@ -120,7 +122,7 @@ impl Line {
 
     /// `(min, max)` of the computed `g` over a box (as [`Line::box_h`]).
     #[inline(always)]
-    fn box_g(&self, lo: Point, hi: Point) -> (f64, f64) {
+    pub(crate) fn box_g(&self, lo: Point, hi: Point) -> (f64, f64) {
         let (x0, x1) = (self.e.x * (lo.x - self.o.x), self.e.x * (hi.x - self.o.x));
         let (y0, y1) = (self.e.y * (lo.y - self.o.y), self.e.y * (hi.y - self.o.y));
         (fmin(x0, x1) + fmin(y0, y1), fmax(x0, x1) + fmax(y0, y1))
@@ -270,7 +272,7 @@ pub(crate) fn piece_step<S: Sink, C: CrossingSink>(
 /// Net winding contribution before `g_a` of one piece whose end values of `h` are `h0`, `h3`;
 /// crossings inside the stretch are pushed.
 #[inline(always)]
-fn piece_crossings<S: Sink, C: CrossingSink>(
+pub(crate) fn piece_crossings<S: Sink, C: CrossingSink>(
     pc: &Piece,
     index: u32,
     h0: f64,
