@@ -267,3 +267,18 @@ fn every_fixture_round_trips_through_the_format_crate() {
         assert_eq!(back, c.font, "{file}");
     }
 }
+
+#[test]
+fn progress_is_reported_and_ends_complete() {
+    let bytes = read_fixture("NimbusSans-Regular.t1");
+    let mut calls = Vec::new();
+    let c =
+        prismtext_convert::convert_with_progress(&bytes, &opts(), &mut |p| calls.push(p)).unwrap();
+    assert!(calls.len() > 2, "{calls:?}");
+    assert!(calls.windows(2).all(|w| w[0].done <= w[1].done));
+    let last = calls.last().unwrap();
+    assert_eq!(
+        (last.done, last.total),
+        (c.report.written, c.report.written)
+    );
+}

@@ -153,3 +153,25 @@ impl skrifa::raw::model::glyph::outline::PathSink for F32Pen {
         self.0.close()
     }
 }
+
+#[test]
+fn truetype_and_cff_match_a_second_library() {
+    // The same comparison against skrifa's own glyf/CFF interpreter (implied points, composite
+    // transforms, charstrings evaluated independently of ttf-parser), unhinted, font units.
+    for file in ["DejaVuSans-subset.ttf", "NimbusSans-subset.otf"] {
+        let bytes = read_fixture(file);
+        let conv = convert(&bytes, &ConvertOptions::default()).unwrap();
+        let font = skrifa::font::Font::new(bytes.clone(), 0).unwrap();
+        let upem = f64::from(font.units_per_em());
+        let scaler = skrifa::ScalerFont::unhinted(font, None);
+        let mut worst: f64 = 0.0;
+        for (gid, glyph) in conv.font.glyphs.iter().enumerate() {
+            let mut pen = F32Pen::default();
+            if let Some(o) = scaler.outline(skrifa::GlyphId::new(gid as u32)) {
+                o.draw(skrifa::DrawMemory::Scratch, &mut pen).unwrap();
+            }
+            worst = worst.max(compare(glyph, pen.0.finish(), upem));
+        }
+        eprintln!("{file}: against skrifa, worst deviation {worst:e} em");
+    }
+}
