@@ -66,7 +66,7 @@ fn check_finite(glyph: &str, v: f64) -> Result<(), Error> {
     }
 }
 
-fn write_glyph(out: &mut String, g: &Glyph, font: &Font) -> Result<(), Error> {
+fn write_glyph(out: &mut String, g: &Glyph, kerning: &[&crate::KernPair]) -> Result<(), Error> {
     check_name(&g.name)?;
     out.push('/');
     out.push_str(&g.name);
@@ -101,7 +101,7 @@ fn write_glyph(out: &mut String, g: &Glyph, font: &Font) -> Result<(), Error> {
         out.push('\n');
     }
     let mut first = true;
-    for k in font.kerning.iter().filter(|k| k.left == g.name) {
+    for k in kerning {
         check_name(&k.right)?;
         check_finite(&g.name, k.value)?;
         out.push_str(if first { "kern" } else { "" });
@@ -166,24 +166,21 @@ pub fn write_ppf(font: &Font) -> Result<String, Error> {
         }
         out.push('\n');
     }
+    // Kerning is written with the first glyph of its left name: group the pairs once.
+    let mut by_left: std::collections::HashMap<&str, Vec<&crate::KernPair>> =
+        std::collections::HashMap::new();
     for k in &font.kerning {
-        if font.glyph(&k.left).is_none() {
-            return Err(Error::KernWithoutGlyph {
-                left: k.left.clone(),
-                right: k.right.clone(),
-            });
-        }
+        by_left.entry(k.left.as_str()).or_default().push(k);
     }
-    let mut seen = std::collections::HashSet::new();
     for g in &font.glyphs {
-        // Kerning belongs to the first glyph of a name only.
-        let first = seen.insert(g.name.as_str());
-        if first {
-            write_glyph(&mut out, g, font)?;
-        } else {
-            let empty = Font::default();
-            write_glyph(&mut out, g, &empty)?;
-        }
+        let pairs = by_left.remove(g.name.as_str()).unwrap_or_default();
+        write_glyph(&mut out, g, &pairs)?;
+    }
+    if let Some(k) = by_left.values().flatten().next() {
+        return Err(Error::KernWithoutGlyph {
+            left: k.left.clone(),
+            right: k.right.clone(),
+        });
     }
     Ok(out)
 }
