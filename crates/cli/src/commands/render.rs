@@ -23,6 +23,9 @@ pub struct Args {
     /// curve (default: computed values are written directly, as RTrace does).
     #[arg(long)]
     pub srgb: bool,
+    /// Print scene statistics: primitives, glyph instances, shared figures, memory.
+    #[arg(long)]
+    pub stats: bool,
     #[command(flatten)]
     pub common: CommonArgs,
 }
@@ -83,6 +86,19 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     };
     for w in &report.warnings {
         eprintln!("{w}");
+    }
+    if args.stats {
+        let geometry = world.geometry_bytes();
+        eprintln!(
+            "scene: {} primitives, {} glyph prisms of {} distinct glyphs; shared figures {:.1} KiB, \
+             geometry {:.1} KiB (shapes + BVH), {:.0} bytes per primitive",
+            world.primitive_count(),
+            report.glyph_instances,
+            report.distinct_glyphs,
+            report.figure_bytes as f64 / 1024.0,
+            geometry as f64 / 1024.0,
+            geometry as f64 / world.primitive_count().max(1) as f64,
+        );
     }
     let enc = if args.srgb {
         Encoding::Srgb

@@ -1,0 +1,393 @@
+//! `prismtext render`, `text` and `sheet` from the outside: pictures, exit codes, messages,
+//! determinism across thread counts, atomic output, and the comparison with RTrace's own
+//! pictures of its example scenes.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn bin() -> Command {
+    Command::new(env!("CARGO_BIN_EXE_prismtext"))
+}
+
+fn temp_dir(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("prismtext-render-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+fn shared() -> Option<PathBuf> {
+    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/rtrace");
+    if d.is_dir() {
+        Some(d)
+    } else {
+        println!("SKIPPED: {} not found", d.display());
+        None
+    }
+}
+
+/// A small font written by the test: 'O' (a ring of cubics), 'L' (lines), 'T' and a space glyph
+/// without outline; with advances, so it is laid out with metrics.
+const FONT: &str = "/O
+2
+2
+c 0.05 0.35 0.05 0.82 0.6 0.82
+c 0.6 0.35 0.6 -0.12 0.05 -0.12
+2
+c 0.17 0.35 0.17 0.66 0.48 0.66
+c 0.48 0.35 0.48 0.04 0.17 0.04
+advance 0.65
+unicode U+004F
+/L
+1
+6
+l 0.08 0
+l 0.08 0.7
+l 0.2 0.7
+l 0.2 0.12
+l 0.55 0.12
+l 0.55 0
+advance 0.6
+unicode U+004C
+/T
+1
+8
+l 0.25 0
+l 0.25 0.58
+l 0.02 0.58
+l 0.02 0.7
+l 0.6 0.7
+l 0.6 0.58
+l 0.37 0.58
+l 0.37 0
+advance 0.62
+unicode U+0054
+/space
+0
+advance 0.3
+unicode U+0020
+";
+
+fn write_fixture(dir: &Path) {
+    std::fs::write(dir.join("test.ppf"), FONT).unwrap();
+    std::fs::write(dir.join("test.ppe"), "76/L\n79/O\n84/T\n").unwrap();
+}
+
+/// A scene using every light type, CSG with text, a transform, a glass sphere.
+fn scene(font: &str, text: &str) -> String {
+    format!(
+        "View
+2 1.5 9
+1.2 0.4 0
+0 1 0
+25 20
+Colors
+0.3 0.4 0.6
+0.2 0.2 0.2
+Lights
+1 -4 8 8 0.7 0.7 0.7
+2 6 8 6 0.5 0.5 0.5 -0.6 -1 -0.6 40 1
+3 0 9 4 -0.3 -0.3 -0.3 0.5 6
+4 4 6 8 0.2 0.2 0.2 1 0 0 0 1 0 2 2
+
+Surfaces
+1 0.8 0.8 0.7 0.9 0.9 0.9 0 0 0 1 0 0 0 0
+1 0.8 0.3 0.2 0.8 0.8 0.8 0.3 0.3 0.3 30 0.2 0 0 0
+1 0.9 0.95 1 0.05 0.05 0.05 0.2 0.2 0.2 100 0 0.85 0.85 0.85
+
+Objects
+5 1 1.0 0 0 0 20 20 20 -
+4 1 2 3 4
+
+1 0 1
+1 0 -1
+-1 0 -1
+-1 0 1
+
+66 0 0 1 1
+2 2 1 1.2 0.5 -0.6 1.8 0.5 0.3
+66 1
+7 2 1 -
+ORIENTATION 1 0 0 0 1 0 0 0 -1
+SCALE 1 1 0.2
+SPACING 0
+FONT {font}
+ENCODING test.ppe
+AT 0 0.1 -0.2 \"{text}\"
+
+66 2
+1 3 1.5 3 0.5 1 0.5
+65 0 1 0 0 0 0 1.5 0 0 0 0 1 0 0 0 0 1
+
+
+End
+"
+    )
+}
+
+fn png_size(p: &Path) -> (u32, u32) {
+    let img = image::open(p).expect("a PNG");
+    (img.width(), img.height())
+}
+
+#[test]
+fn a_scene_with_every_light_type_renders_the_same_on_any_number_of_threads() {
+    let d = temp_dir("threads");
+    write_fixture(&d);
+    let sff = d.join("s.sff");
+    std::fs::write(&sff, scene("test.ppf", "LOT")).unwrap();
+    let mut outs = Vec::new();
+    for t in ["1", "2", "3"] {
+        let out = d.join(format!("t{t}.png"));
+        let r = bin()
+            .args(["render", sff.to_str().unwrap(), "-o", out.to_str().unwrap()])
+            .args([
+                "--width",
+                "96",
+                "--height",
+                "72",
+                "--aa",
+                "1",
+                "--threads",
+                t,
+            ])
+            .output()
+            .unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let err = String::from_utf8_lossy(&r.stderr);
+        assert!(
+            err.contains("rays") && err.contains("Mrays/s"),
+            "closing line: {err}"
+        );
+        outs.push(std::fs::read(&out).unwrap());
+    }
+    assert!(
+        outs[0] == outs[1] && outs[1] == outs[2],
+        "pictures differ between thread counts"
+    );
+    assert_eq!(png_size(&d.join("t1.png")), (96, 72));
+    // No temporary file is left beside the output.
+    let left: Vec<_> = std::fs::read_dir(&d)
+        .unwrap()
+        .flatten()
+        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
+        .collect();
+    assert!(left.is_empty());
+}
+
+#[test]
+fn ppm_output_has_the_requested_size() {
+    let d = temp_dir("ppm");
+    write_fixture(&d);
+    let sff = d.join("s.sff");
+    std::fs::write(&sff, scene("test.ppf", "O")).unwrap();
+    let out = d.join("o.ppm");
+    let r = bin()
+        .args(["render", sff.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .args(["--width", "40", "--height", "30", "--aa", "0", "--quiet"])
+        .output()
+        .unwrap();
+    assert!(r.status.success());
+    assert!(r.stderr.is_empty(), "--quiet prints nothing");
+    let bytes = std::fs::read(&out).unwrap();
+    assert!(bytes.starts_with(b"P6\n40 30\n255\n"));
+    assert_eq!(bytes.len(), 13 + 40 * 30 * 3);
+}
+
+#[test]
+fn a_missing_font_names_the_text_object_and_the_string() {
+    let d = temp_dir("nofont");
+    write_fixture(&d);
+    let sff = d.join("s.sff");
+    std::fs::write(&sff, scene("nosuch.ppf", "LOT")).unwrap();
+    let r = bin()
+        .args([
+            "render",
+            sff.to_str().unwrap(),
+            "-o",
+            d.join("x.png").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&r.stderr);
+    // The AT command is on line 38 of the scene.
+    assert!(err.contains(&format!("{}:38:1", sff.display())), "{err}");
+    assert!(
+        err.contains("\"LOT\"") && err.contains("nosuch.ppf"),
+        "{err}"
+    );
+    assert!(!d.join("x.png").exists());
+}
+
+#[test]
+fn a_missing_glyph_names_the_character_and_the_string() {
+    let d = temp_dir("noglyph");
+    write_fixture(&d);
+    let sff = d.join("s.sff");
+    std::fs::write(&sff, scene("test.ppf", "LOX")).unwrap();
+    let r = bin()
+        .args([
+            "render",
+            sff.to_str().unwrap(),
+            "-o",
+            d.join("x.png").to_str().unwrap(),
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        err.contains(":38:1") && err.contains("\"LOX\"") && err.contains("'X'"),
+        "{err}"
+    );
+}
+
+#[test]
+fn an_unwritable_output_fails_with_exit_2_and_leaves_nothing() {
+    let d = temp_dir("unwritable");
+    write_fixture(&d);
+    let sff = d.join("s.sff");
+    std::fs::write(&sff, scene("test.ppf", "L")).unwrap();
+    let out = d.join("no/such/dir/x.png");
+    let r = bin()
+        .args(["render", sff.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        .args(["--width", "16", "--height", "16", "--aa", "0"])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+    assert!(!out.exists());
+}
+
+#[test]
+fn text_and_sheet_render_with_a_given_font() {
+    let d = temp_dir("text");
+    write_fixture(&d);
+    let font = d.join("test.ppf");
+    let out = d.join("t.png");
+    let r = bin()
+        .args(["text", "LOT /O/", "-o", out.to_str().unwrap(), "--font"])
+        .arg(&font)
+        .args(["--width", "120", "--aa", "0", "--color", "#336699"])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    let (w, h) = png_size(&out);
+    assert_eq!(w, 120);
+    assert!(h > 20 && h < 120);
+    let sheet = d.join("sheet.png");
+    let r = bin()
+        .args([
+            "sheet",
+            font.to_str().unwrap(),
+            "-o",
+            sheet.to_str().unwrap(),
+        ])
+        .args(["--cell", "32", "--aa", "0"])
+        .output()
+        .unwrap();
+    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+    // 4 glyphs: 3 columns (about square), 2 rows of 1.25 cells.
+    assert_eq!(png_size(&sheet), (96, 80));
+    let r = bin()
+        .args(["text", "LOT", "-o", out.to_str().unwrap(), "--font"])
+        .arg(&font)
+        .args(["--color", "nocolour"])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(2));
+}
+
+/// Pixels whose colour is not the background (within 2 of its 8-bit value).
+fn object_mask(p: &Path, bg: [f64; 3]) -> (Vec<bool>, image::RgbImage) {
+    let img = image::open(p).unwrap().to_rgb8();
+    let q = |v: f64| ((v * 256.0).round().min(255.0)) as i32;
+    let b = [q(bg[0]), q(bg[1]), q(bg[2])];
+    let m = img
+        .pixels()
+        .map(|px| (0..3).any(|k| (px[k] as i32 - b[k]).abs() > 2))
+        .collect();
+    (m, img)
+}
+
+#[test]
+fn rtrace_example_scenes_match_the_original_pictures() {
+    let Some(sh) = shared() else { return };
+    let d = temp_dir("rtrace");
+    for name in ["logo", "demo"] {
+        let out = d.join(format!("{name}.png"));
+        let r = bin()
+            .arg("render")
+            .arg(sh.join(format!("scenes/{name}.sff")))
+            .args([
+                "-o",
+                out.to_str().unwrap(),
+                "--width",
+                "640",
+                "--height",
+                "480",
+                "--aa",
+                "1",
+            ])
+            .output()
+            .unwrap();
+        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        let bg = [0.196, 0.6, 0.8];
+        let (ours, oi) = object_mask(&out, bg);
+        let (theirs, ti) = object_mask(&sh.join(format!("reference/{name}-640x480.png")), bg);
+        let differ = ours.iter().zip(&theirs).filter(|(a, b)| a != b).count();
+        let frac = differ as f64 / ours.len() as f64;
+        let mean: f64 = oi
+            .pixels()
+            .zip(ti.pixels())
+            .map(|(a, b)| {
+                (0..3)
+                    .map(|k| (a[k] as f64 - b[k] as f64).abs())
+                    .sum::<f64>()
+                    / 3.0
+            })
+            .sum::<f64>()
+            / ours.len() as f64;
+        println!(
+            "{name}: silhouette mismatch {:.4} ({differ} px), mean colour difference {mean:.2}/255",
+            frac
+        );
+        assert!(
+            frac < 0.01,
+            "{name}: {frac} of the pixels differ in object/background"
+        );
+        // Textures are not implemented (demo), so only a loose bound on colour.
+        assert!(mean < 20.0, "{name}: mean colour difference {mean}");
+    }
+}
+
+#[test]
+fn shipped_scenes_render() {
+    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let fonts = root.join("fonts");
+    for (scene, font) in [
+        ("example1", "DejaVuSans.ppf"),
+        ("example2", "Musica.ppf"),
+        ("showcase", "DejaVuSans.ppf"),
+        ("benchmark", "DejaVuSans.ppf"),
+    ] {
+        if !fonts.join(font).exists() {
+            println!("SKIPPED: {scene}: {} not found", fonts.join(font).display());
+            continue;
+        }
+        let d = temp_dir(scene);
+        let out = d.join("x.png");
+        let r = bin()
+            .arg("render")
+            .arg(root.join(format!("scenes/{scene}.sff")))
+            .args(["-o", out.to_str().unwrap(), "--width", "64", "--aa", "0"])
+            .output()
+            .unwrap();
+        assert!(
+            r.status.success(),
+            "{scene}: {}",
+            String::from_utf8_lossy(&r.stderr)
+        );
+        assert_eq!(png_size(&out).0, 64);
+    }
+}
