@@ -54,7 +54,6 @@ cmp -s "$OUT/prismtext.png" "$OUT/prismtext-mt.png" && echo "1-thread and all-th
 # Memory per glyph instance: the same scene with a single glyph, same font, same picture size.
 awk '/^AT /{ if (!done) { print "AT 0 0 0 \"a\""; done = 1 }; next } { print }' scenes/benchmark.sff \
     >"$OUT/one_glyph.sff"
-cp scenes/ascii.ppe "$OUT/"
 run prismtext-one-glyph "$BIN" render "$OUT/one_glyph.sff" -o "$OUT/one.png" --width "$W" --height "$H" \
     --aa 0 --threads 1
 full=$(awk '{print $4}' "$OUT/time.txt")
