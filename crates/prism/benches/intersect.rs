@@ -268,7 +268,7 @@ fn summary() {
         );
         let pt = fs.pieces_tested as f64;
         println!(
-            "  fast path per ray: {:.1} runs tested ({:.1} culled by side, {:.1} by range, {:.1} sign-only), {:.1} pieces examined of {:.1}; of examined pieces: hull-rejected {:.1}%, resolved by range without solving {:.1}%, solved {:.1}% ({:.2} roots/ray, {:.1} iterations/root); rays rejected before the runs {:.1}%; winding at the stretch start from the grid {:.1}% of rays (fallback to the line method {:.2}%)",
+            "  fast path per ray: {:.1} runs tested ({:.1} culled by side, {:.1} by range, {:.1} sign-only), {:.1} pieces examined of {:.1}; of examined pieces: hull-rejected {:.1}%, resolved by range without solving {:.1}%, solved {:.1}% ({:.2} roots/ray, {:.1} iterations/root); rays rejected before the runs {:.1}%; winding at the stretch start from the grid {:.1}% of rays (fallback to the line method {:.2}%), {:.1} grid columns and {:.1} cells with pieces walked per ray",
             fs.runs_visited as f64 / rays,
             fs.runs_culled_side as f64 / rays,
             fs.runs_culled_range as f64 / rays,
@@ -282,7 +282,9 @@ fn summary() {
             fs.solver_iterations as f64 / fs.roots.max(1) as f64,
             100.0 * fs.rays_rejected_early as f64 / rays,
             100.0 * fs.rays_grid_winding as f64 / rays,
-            100.0 * fs.rays_grid_fallback as f64 / rays
+            100.0 * fs.rays_grid_fallback as f64 / rays,
+            fs.grid_columns_walked as f64 / rays,
+            fs.grid_cells_visited as f64 / rays
         );
     }
 }

@@ -18,8 +18,10 @@ pub struct FastStats {
     /// Rays where the grid could not certify the winding (start point near the outline or in
     /// a cell without a certified sample): the line method decides.
     pub rays_grid_fallback: u64,
-    /// Grid cells visited by the stretch walks.
+    /// Grid cells visited by the stretch walks (cells holding pieces).
     pub grid_cells_visited: u64,
+    /// Grid columns (or rows, for lines closer to the y axis) walked.
+    pub grid_columns_walked: u64,
     /// Runs (boxes of up to 8 consecutive pieces) tested.
     pub runs_visited: u64,
     /// Runs whose box lies on one side of the projected line.
@@ -57,6 +59,7 @@ impl FastStats {
         self.rays_grid_winding += o.rays_grid_winding;
         self.rays_grid_fallback += o.rays_grid_fallback;
         self.grid_cells_visited += o.grid_cells_visited;
+        self.grid_columns_walked += o.grid_columns_walked;
         self.runs_visited += o.runs_visited;
         self.runs_culled_side += o.runs_culled_side;
         self.runs_culled_range += o.runs_culled_range;

@@ -22,9 +22,9 @@ use crate::stats::Sink;
 /// Relative tolerance (of the figure's size) within which a crossing is "near" a query point.
 const ETA_REL: f64 = 1e-6;
 /// Cells per piece aimed at (more cells: fewer pieces per cell, more memory).
-const CELLS_PER_PIECE: usize = 3;
+const CELLS_PER_PIECE: usize = 16;
 /// Most cells along one axis.
-const MAX_SIDE: usize = 48;
+const MAX_SIDE: usize = 64;
 /// Bits of `Cell::start` holding the id list start; the bits above hold the sample index.
 const START_MASK: u32 = (1 << SAMPLE_SHIFT) - 1;
 /// See `START_MASK`.
@@ -59,6 +59,45 @@ pub(crate) struct Grid {
     ids: Vec<u16>,
     /// Near-tolerance, em.
     pub(crate) eta: f64,
+    /// The walk's view of the grid for x-dominant (`[0]`) and y-dominant (`[1]`) lines.
+    axes: [Axis; 2],
+    /// Per column of each view, a bit per row whose cell holds pieces (rows <= 64).
+    occupied: [Vec<u64>; 2],
+}
+
+/// The grid seen from a line's dominant axis u (walked column by column) and the other axis v.
+#[derive(Clone, Copy, Debug)]
+struct Axis {
+    lo_u: f64,
+    lo_v: f64,
+    cell_u: f64,
+    inv_u: f64,
+    inv_v: f64,
+    n_u: i32,
+    n_v: i32,
+    /// Cell index steps per column and per row.
+    stride_u: u32,
+    stride_v: u32,
+}
+
+/// Minimum of two numbers that are never NaN here.
+#[inline(always)]
+fn fmin(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// Maximum of two numbers that are never NaN here.
+#[inline(always)]
+fn fmax(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
 }
 
 /// Sample point offsets within a cell (fractions), tried in order: off the cell's centre so that
@@ -157,7 +196,43 @@ impl Grid {
             start: ids.len() as u32,
         });
         ids.shrink_to_fit();
+        let axes = [
+            Axis {
+                lo_u: lo.x,
+                lo_v: lo.y,
+                cell_u: cell.x,
+                inv_u: inv_cell.x,
+                inv_v: inv_cell.y,
+                n_u: nx as i32,
+                n_v: ny as i32,
+                stride_u: 1,
+                stride_v: nx as u32,
+            },
+            Axis {
+                lo_u: lo.y,
+                lo_v: lo.x,
+                cell_u: cell.y,
+                inv_u: inv_cell.y,
+                inv_v: inv_cell.x,
+                n_u: ny as i32,
+                n_v: nx as i32,
+                stride_u: nx as u32,
+                stride_v: 1,
+            },
+        ];
+        let mut occupied = [vec![0u64; nx], vec![0u64; ny]];
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let k = iy * nx + ix;
+                if cells[k + 1].start & START_MASK > cells[k].start & START_MASK {
+                    occupied[0][ix] |= 1 << iy;
+                    occupied[1][iy] |= 1 << ix;
+                }
+            }
+        }
         Some(Grid {
+            axes,
+            occupied,
             lo,
             hi,
             cell,
@@ -175,6 +250,7 @@ impl Grid {
         std::mem::size_of::<Self>()
             + self.cells.capacity() * std::mem::size_of::<Cell>()
             + self.ids.capacity() * std::mem::size_of::<u16>()
+            + (self.occupied[0].capacity() + self.occupied[1].capacity()) * 8
     }
 
     /// The certified winding number at `p` (em), which must be the point at `g = line.g_a` of
@@ -311,93 +387,84 @@ impl Grid {
             return false;
         }
         let pad = 4.0 * self.eta;
-        // Dominant axis u (|e_u| == 1), the other v.
+        // Dominant axis u (e_u is exactly ±1: the direction is scaled so), the other v.
         let xdom = line.e.x.abs() >= line.e.y.abs();
-        let pick = |p: Point| if xdom { (p.x, p.y) } else { (p.y, p.x) };
-        let (o_u, o_v) = pick(line.o);
-        let (e_u, e_v) = if xdom {
-            (line.e.x, line.e.y)
+        let ax = &self.axes[!xdom as usize];
+        let (o_u, o_v, e_u, e_v) = if xdom {
+            (line.o.x, line.o.y, line.e.x, line.e.y)
         } else {
-            (line.e.y, line.e.x)
-        };
-        let (lo_u, lo_v) = pick(self.lo);
-        let (cell_u, _) = if xdom {
-            (self.cell.x, self.cell.y)
-        } else {
-            (self.cell.y, self.cell.x)
-        };
-        let (inv_u, inv_v) = if xdom {
-            (self.inv_cell.x, self.inv_cell.y)
-        } else {
-            (self.inv_cell.y, self.inv_cell.x)
-        };
-        let (n_u, n_v) = if xdom {
-            (self.nx, self.ny)
-        } else {
-            (self.ny, self.nx)
+            (line.o.y, line.o.x, line.e.y, line.e.x)
         };
         let ee = line.e.dot(line.e);
-        // u(g) = o_u + e_u g / ee; g(u) = (u - o_u) ee / e_u.
-        let g0 = line.g_a.max(g_fig_lo);
-        let g1 = line.g_b.min(g_fig_hi);
+        // u(g) = o_u + e_u g / ee and g(u) = (u - o_u) ee e_u (1 / e_u = e_u).
+        let g0 = fmax(line.g_a, g_fig_lo);
+        let g1 = fmin(line.g_b, g_fig_hi);
         if !(g0 <= g1) {
             return true;
         }
-        let (u0, u1) = (o_u + e_u * (g0 / ee), o_u + e_u * (g1 / ee));
-        let (ua, ub) = (u0.min(u1) - pad, u0.max(u1) + pad);
-        let col = |u: f64| (((u - lo_u) * inv_u).max(0.0) as u32).min(n_u - 1);
-        let row = |v: f64| (((v - lo_v) * inv_v).max(0.0) as u32).min(n_v - 1);
+        let inv_ee = 1.0 / ee;
+        let (u0, u1) = (o_u + e_u * (g0 * inv_ee), o_u + e_u * (g1 * inv_ee));
+        let (ua, ub) = (fmin(u0, u1) - pad, fmax(u0, u1) + pad);
+        let last = ax.n_u - 1;
+        let col = |u: f64| (((u - ax.lo_u) * ax.inv_u) as i32).clamp(0, last);
         let forward = e_u > 0.0;
-        let (c_first, c_last) = if forward {
-            (col(ua), col(ub))
+        let (c_first, c_last, step) = if forward {
+            (col(ua), col(ub), 1)
         } else {
-            (col(ub), col(ua))
+            (col(ub), col(ua), -1)
         };
-        let slope = e_v / e_u;
-        let pad_g = 1.5 * pad + 1e-12 * (g0.abs().max(g1.abs()));
+        let slope = e_v * e_u;
+        let g_per_u = ee * e_u;
+        let pad_g = 1.5 * pad + 1e-12 * fmax(g0.abs(), g1.abs());
+        let last_v = ax.n_v - 1;
+        let ax_occ: &[u64] = &self.occupied[!xdom as usize];
         let mut mask: u128 = 0;
         let mut c = c_first;
         loop {
-            // The column's u-interval (padded) within the stretch, and the rows the line
-            // covers there.
-            let cu0 = (lo_u + cell_u * c as f64 - pad).max(ua);
-            let cu1 = (lo_u + cell_u * (c + 1) as f64 + pad).min(ub);
-            let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
-            let (r0, r1) = (row(va.min(vb) - pad), row(va.max(vb) + pad));
-            for r in r0..=r1 {
-                let k = if xdom {
-                    r * self.nx + c
-                } else {
-                    c * self.nx + r
-                } as usize;
-                let ids = &self.ids[(self.cells[k].start & START_MASK) as usize
-                    ..(self.cells[k + 1].start & START_MASK) as usize];
-                sink.count(|s| s.grid_cells_visited += 1);
-                for &id in ids {
-                    let bit = 1u128 << id;
-                    if mask & bit != 0 {
-                        continue;
+            // The column's u-interval (padded) within the stretch, the rows the line covers
+            // there, and of those the ones whose cells hold pieces.
+            let b0 = ax.lo_u + ax.cell_u * c as f64;
+            let b1 = b0 + ax.cell_u;
+            let occ = ax_occ[c as usize];
+            sink.count(|s| s.grid_columns_walked += 1);
+            if occ != 0 {
+                let cu0 = fmax(b0 - pad, ua);
+                let cu1 = fmin(b1 + pad, ub);
+                let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
+                let r0 = (((fmin(va, vb) - pad - ax.lo_v) * ax.inv_v) as i32).clamp(0, last_v);
+                let r1 = (((fmax(va, vb) + pad - ax.lo_v) * ax.inv_v) as i32).clamp(0, last_v);
+                let mut rows = occ & (u64::MAX >> (63 - r1)) & (u64::MAX << r0);
+                let base = c as u32 * ax.stride_u;
+                while rows != 0 {
+                    let r = rows.trailing_zeros();
+                    rows &= rows - 1;
+                    let k = (base + r * ax.stride_v) as usize;
+                    let (i0, i1) = (
+                        (self.cells[k].start & START_MASK) as usize,
+                        (self.cells[k + 1].start & START_MASK) as usize,
+                    );
+                    sink.count(|s| s.grid_cells_visited += 1);
+                    for &id in &self.ids[i0..i1] {
+                        let bit = 1u128 << id;
+                        if mask & bit != 0 {
+                            continue;
+                        }
+                        mask |= bit;
+                        let pc = &fig.pieces[id as usize];
+                        let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
+                        piece_step(pc, id as u32, h0, h3, line, out, sink);
                     }
-                    mask |= bit;
-                    let pc = &fig.pieces[id as usize];
-                    let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
-                    piece_step(pc, id as u32, h0, h3, line, out, sink);
                 }
             }
             if c == c_last {
                 break;
             }
             // Past the column's far edge every unvisited piece's crossings lie at g beyond it.
-            let far_u = lo_u + cell_u * (if forward { c + 1 } else { c }) as f64;
-            let g_far = (far_u - o_u) * ee / e_u;
-            if line.g_b <= g_far - pad_g {
+            let far_u = if forward { b1 } else { b0 };
+            if line.g_b <= (far_u - o_u) * g_per_u - pad_g {
                 break;
             }
-            if forward {
-                c += 1;
-            } else {
-                c -= 1;
-            }
+            c += step;
         }
         true
     }
@@ -477,7 +544,7 @@ fn far_from(pc: &Piece, p: Point, margin: f64) -> bool {
         );
         let dx = (x0 - p.x).max(p.x - x1).max(0.0);
         let dy = (y0 - p.y).max(p.y - y1).max(0.0);
-        if dx.hypot(dy) > margin * 1.01 {
+        if dx * dx + dy * dy > margin * margin * 1.03 {
             return true;
         }
         if depth >= 24 {
