@@ -146,15 +146,9 @@ pub(crate) fn intersect_local<S: Sink>(
         g_b: b * k,
         shrink: Shrink::Off,
     };
-    let (g_min, g_max) = match fig.reach(&line) {
-        Reach::Miss => {
-            sink.count(|s| s.rays_rejected_early += 1);
-            return;
-        }
-        Reach::Extent(lo, hi) => (lo, hi),
-    };
     // The winding at g_a from the grid when it is certified: then only the stretch itself is
     // searched (and a ray entering through a cap inside the figure needs no search at all).
+    // The walk clips the line to the grid (= the pieces' box) itself.
     if a.is_finite() {
         if let Some(grid) = &fig.grid {
             let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);
@@ -169,12 +163,19 @@ pub(crate) fn intersect_local<S: Sink>(
                     start_cap,
                     end_cap,
                 };
-                stretch_walk(fig, &line, (g_min, g_max), w, k, &caps, nearest, sink, emit);
+                stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
                 return;
             }
             sink.count(|s| s.rays_grid_fallback += 1);
         }
     }
+    let (g_min, g_max) = match fig.reach(&line) {
+        Reach::Miss => {
+            sink.count(|s| s.rays_rejected_early += 1);
+            return;
+        }
+        Reach::Extent(lo, hi) => (lo, hi),
+    };
     // The winding at g_a needs every crossing on one side of it: take the shorter side.
     let forward = line.g_a - g_min <= g_max - line.g_b;
     let mut buf = CrossBuf::default();
@@ -248,7 +249,6 @@ struct Caps {
 fn stretch_walk<S: Sink>(
     fig: &PreparedFigure,
     line: &Line,
-    extent: (f64, f64),
     mut w: i32,
     k: f64,
     caps: &Caps,
@@ -274,7 +274,7 @@ fn stretch_walk<S: Sink>(
         shrink: if nearest { Shrink::Lower } else { Shrink::Off },
         ..*line
     };
-    stretch_query(fig, &mut run_line, extent, &mut buf, sink);
+    stretch_query(fig, &mut run_line, &mut buf, sink);
     if nearest && !buf.as_mut_slice().is_empty() {
         let xs = buf.as_mut_slice();
         sort_by_g(xs);
@@ -288,7 +288,7 @@ fn stretch_walk<S: Sink>(
             shrink: Shrink::Off,
             ..*line
         };
-        stretch_query(fig, &mut full, extent, &mut buf, sink);
+        stretch_query(fig, &mut full, &mut buf, sink);
         w = w_start;
         inside = fill.is_inside(w);
     }
@@ -315,18 +315,15 @@ fn stretch_walk<S: Sink>(
 
 /// Crossings in the stretch by the grid walk, or by the runs for very large figures.
 #[inline]
-fn stretch_query<S: Sink>(
-    fig: &PreparedFigure,
-    line: &mut Line,
-    extent: (f64, f64),
-    buf: &mut CrossBuf,
-    sink: &mut S,
-) {
+fn stretch_query<S: Sink>(fig: &PreparedFigure, line: &mut Line, buf: &mut CrossBuf, sink: &mut S) {
     let done = fig
         .grid
         .as_ref()
-        .is_some_and(|g| g.stretch_query(fig, line, extent, buf, sink));
+        .is_some_and(|g| g.stretch_query(fig, line, buf, sink));
     if !done {
+        if let Reach::Miss = fig.reach(line) {
+            return;
+        }
         fig.line_query::<false, _, _>(line, buf, sink);
     }
 }

@@ -70,6 +70,8 @@ pub(crate) struct Grid {
 struct Axis {
     lo_u: f64,
     lo_v: f64,
+    hi_u: f64,
+    hi_v: f64,
     cell_u: f64,
     inv_u: f64,
     inv_v: f64,
@@ -200,6 +202,8 @@ impl Grid {
             Axis {
                 lo_u: lo.x,
                 lo_v: lo.y,
+                hi_u: hi.x,
+                hi_v: hi.y,
                 cell_u: cell.x,
                 inv_u: inv_cell.x,
                 inv_v: inv_cell.y,
@@ -211,6 +215,8 @@ impl Grid {
             Axis {
                 lo_u: lo.y,
                 lo_v: lo.x,
+                hi_u: hi.y,
+                hi_v: hi.x,
                 cell_u: cell.y,
                 inv_u: inv_cell.y,
                 inv_v: inv_cell.x,
@@ -298,6 +304,13 @@ impl Grid {
         let mut few = Few::default();
         for &id in ids {
             let pc = &fig.pieces[id as usize];
+            // A piece whose box is farther than eta_g (em, >= the window's half-length since
+            // |e| >= 1) from p has no crossing in the window.
+            let (lo, hi) = (pc.lo(), pc.hi());
+            if p.x < lo.x - eta_g || p.x > hi.x + eta_g || p.y < lo.y - eta_g || p.y > hi.y + eta_g
+            {
+                continue;
+            }
             // Only pieces whose box's g-range meets the window can cross there (the same
             // bound piece_crossings clamps its crossings to).
             let (g_min, g_max) = near.box_g(pc.lo(), pc.hi());
@@ -372,14 +385,13 @@ impl Grid {
     /// before `g_a` are dropped: the caller knows the winding there), found by walking the
     /// cells the line's stretch passes through in ray order, each piece tested once. With
     /// `Shrink::Lower` the walk stops once no unvisited cell can hold a crossing before the
-    /// first one found. `(g_fig_lo, g_fig_hi)` is the figure box's extent along the line.
+    /// first one found. The line is clipped to the grid (= the pieces' box) here.
     /// Returns false (nothing done) when the figure has too many pieces for the visited mask.
     #[inline]
     pub(crate) fn stretch_query<S: Sink, C: CrossingSink>(
         &self,
         fig: &PreparedFigure,
         line: &mut Line,
-        (g_fig_lo, g_fig_hi): (f64, f64),
         out: &mut C,
         sink: &mut S,
     ) -> bool {
@@ -397,14 +409,24 @@ impl Grid {
         };
         let ee = line.e.dot(line.e);
         // u(g) = o_u + e_u g / ee and g(u) = (u - o_u) ee e_u (1 / e_u = e_u).
-        let g0 = fmax(line.g_a, g_fig_lo);
-        let g1 = fmin(line.g_b, g_fig_hi);
-        if !(g0 <= g1) {
+        let (g0, g1) = (line.g_a, line.g_b);
+        if !(g0 < g1) {
             return true;
         }
         let inv_ee = 1.0 / ee;
+        // The stretch's u-range (g_b may be +inf), clipped to the grid's.
         let (u0, u1) = (o_u + e_u * (g0 * inv_ee), o_u + e_u * (g1 * inv_ee));
-        let (ua, ub) = (fmin(u0, u1) - pad, fmax(u0, u1) + pad);
+        let ua = fmax(fmin(u0, u1), ax.lo_u) - pad;
+        let ub = fmin(fmax(u0, u1), ax.hi_u) + pad;
+        if !(ua <= ub) {
+            return true;
+        }
+        let slope = e_v * e_u;
+        // The line misses the grid's v-range over that u-range: nothing to find.
+        let (va, vb) = (o_v + (ua - o_u) * slope, o_v + (ub - o_u) * slope);
+        if fmax(va, vb) < ax.lo_v - pad || fmin(va, vb) > ax.hi_v + pad {
+            return true;
+        }
         let last = ax.n_u - 1;
         let col = |u: f64| (((u - ax.lo_u) * ax.inv_u) as i32).clamp(0, last);
         let forward = e_u > 0.0;
@@ -413,12 +435,13 @@ impl Grid {
         } else {
             (col(ub), col(ua), -1)
         };
-        let slope = e_v * e_u;
         let g_per_u = ee * e_u;
-        let pad_g = 1.5 * pad + 1e-12 * fmax(g0.abs(), g1.abs());
+        // g1 may be +inf: the position scale comes from the clipped u-range.
+        let g_scale = fmax(((ua - o_u) * g_per_u).abs(), ((ub - o_u) * g_per_u).abs());
+        let pad_g = 1.5 * pad + 1e-12 * fmax(g0.abs(), g_scale);
         let last_v = ax.n_v - 1;
         let ax_occ: &[u64] = &self.occupied[!xdom as usize];
-        let mut mask: u128 = 0;
+        let mut mask = [0u64; 2];
         let mut c = c_first;
         loop {
             // The column's u-interval (padded) within the stretch, the rows the line covers
@@ -445,11 +468,11 @@ impl Grid {
                     );
                     sink.count(|s| s.grid_cells_visited += 1);
                     for &id in &self.ids[i0..i1] {
-                        let bit = 1u128 << id;
-                        if mask & bit != 0 {
+                        let (word, bit) = ((id >> 6) as usize & 1, 1u64 << (id & 63));
+                        if mask[word] & bit != 0 {
                             continue;
                         }
-                        mask |= bit;
+                        mask[word] |= bit;
                         let pc = &fig.pieces[id as usize];
                         let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
                         piece_step(pc, id as u32, h0, h3, line, out, sink);

@@ -224,24 +224,6 @@ impl PreparedFigure {
         }
         w0
     }
-
-    /// [`PreparedFigure::line_query`] over a list of pieces (a grid cell's).
-    #[inline]
-    pub(crate) fn pieces_query<S: Sink, C: CrossingSink>(
-        &self,
-        ids: &[u16],
-        line: &mut Line,
-        out: &mut C,
-        sink: &mut S,
-    ) -> i32 {
-        let mut w0 = 0;
-        for &id in ids {
-            let pc = &self.pieces[id as usize];
-            let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
-            w0 += piece_step(pc, id as u32, h0, h3, line, out, sink);
-        }
-        w0
-    }
 }
 
 /// One piece of a query given the values of `h` at its end points: the common case (same class
