@@ -17,12 +17,19 @@ pub enum Encoding {
     Srgb,
 }
 
-/// A picture of linear (computed) colours, row-major, top row first.
+/// A picture of linear (computed) colours, row-major, top row first, stored as f32 (plenty for
+/// 8-bit output, half the memory of f64).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Picture {
     width: u32,
     height: u32,
-    pixels: Vec<Rgb>,
+    pixels: Vec<[f32; 3]>,
+}
+
+/// An f32 pixel from a colour.
+#[inline]
+pub fn to_pixel(c: Rgb) -> [f32; 3] {
+    [c.x as f32, c.y as f32, c.z as f32]
 }
 
 impl Picture {
@@ -31,7 +38,7 @@ impl Picture {
         Picture {
             width,
             height,
-            pixels: vec![Rgb::ZERO; width as usize * height as usize],
+            pixels: vec![[0.0; 3]; width as usize * height as usize],
         }
     }
 
@@ -47,24 +54,30 @@ impl Picture {
 
     /// The colour at (x, y).
     pub fn get(&self, x: u32, y: u32) -> Rgb {
-        self.pixels[y as usize * self.width as usize + x as usize]
+        let p = self.pixels[y as usize * self.width as usize + x as usize];
+        Rgb::new(p[0] as f64, p[1] as f64, p[2] as f64)
     }
 
     /// Sets the colour at (x, y).
     pub fn set(&mut self, x: u32, y: u32, c: Rgb) {
-        self.pixels[y as usize * self.width as usize + x as usize] = c;
+        self.pixels[y as usize * self.width as usize + x as usize] = to_pixel(c);
     }
 
     /// All pixels, row-major.
-    pub fn pixels(&self) -> &[Rgb] {
+    pub fn pixels(&self) -> &[[f32; 3]] {
         &self.pixels
+    }
+
+    /// All pixels, row-major, for writing.
+    pub fn pixels_mut(&mut self) -> &mut [[f32; 3]] {
+        &mut self.pixels
     }
 
     /// 8-bit RGB bytes, row-major.
     pub fn to_rgb8(&self, enc: Encoding) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.pixels.len() * 3);
         for c in &self.pixels {
-            for v in [c.x, c.y, c.z] {
+            for v in c.map(f64::from) {
                 let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
                 out.push(match enc {
                     Encoding::Direct => (v * 256.0).round().min(255.0) as u8,

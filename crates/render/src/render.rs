@@ -95,34 +95,41 @@ pub fn render(
     let done = AtomicUsize::new(0);
     let cpu0 = process_cpu_time();
     let start = Instant::now();
-    let tiles: Vec<(u32, u32, Vec<crate::material::Rgb>, RayStats)> = pool.install(|| {
-        (0..total)
-            .into_par_iter()
-            .map(|i| {
-                let (tx, ty) = (i as u32 % nx, i as u32 / nx);
-                let (x0, y0) = (tx * ts, ty * ts);
-                let (x1, y1) = ((x0 + ts).min(opts.width), (y0 + ts).min(opts.height));
-                let mut st = TraceState::new(world);
-                let px = sampler.tile(x0, y0, x1, y1, &mut st);
-                progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
-                (x0, y0, px, st.stats)
+    // Each band of tile rows writes straight into its rows of the picture: no second copy of
+    // the image is ever held.
+    let mut pic = Picture::new(opts.width, opts.height);
+    let w = opts.width as usize;
+    let rays = pool.install(|| {
+        pic.pixels_mut()
+            .par_chunks_mut(w * ts as usize)
+            .enumerate()
+            .map(|(ty, band)| {
+                let mut rays = RayStats::default();
+                let y0 = ty as u32 * ts;
+                let y1 = (y0 + ts).min(opts.height);
+                for tx in 0..nx {
+                    let x0 = tx * ts;
+                    let x1 = (x0 + ts).min(opts.width);
+                    let mut st = TraceState::new(world);
+                    let px = sampler.tile(x0, y0, x1, y1, &mut st);
+                    let tw = (x1 - x0) as usize;
+                    for (k, c) in px.into_iter().enumerate() {
+                        band[(k / tw) * w + x0 as usize + k % tw] = crate::picture::to_pixel(c);
+                    }
+                    rays.add(&st.stats);
+                    progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+                }
+                rays
             })
-            .collect()
+            .reduce(RayStats::default, |mut a, b| {
+                a.add(&b);
+                a
+            })
     });
     let elapsed = start.elapsed();
     let cpu = process_cpu_time()
         .zip(cpu0)
         .map(|(b, a)| b.saturating_sub(a));
-    let mut pic = Picture::new(opts.width, opts.height);
-    let mut rays = RayStats::default();
-    for (x0, y0, px, stats) in tiles {
-        rays.add(&stats);
-        let tw = (ts.min(opts.width - x0)) as usize;
-        for (k, c) in px.into_iter().enumerate() {
-            let (i, j) = ((k % tw) as u32, (k / tw) as u32);
-            pic.set(x0 + i, y0 + j, c);
-        }
-    }
     Ok((
         pic,
         RenderStats {

@@ -20,6 +20,22 @@ const M: MaterialId = MaterialId(0);
 /// The paper's 'D' (lines and cubics, a counter made of one closed cubic).
 const PAPER_D: &str = "/D\n2\n4\nl 0 0\nl 0 23\nc 8 23 25 21 23 0\nl 8 0\n1\nc 6 15 4 -6 23 17\n";
 
+/// Glyphs of the shipped default font (None when fonts/ is absent).
+fn shipped_figures() -> &'static Option<Vec<Arc<PreparedFigure>>> {
+    static F: std::sync::OnceLock<Option<Vec<Arc<PreparedFigure>>>> = std::sync::OnceLock::new();
+    F.get_or_init(|| {
+        let p = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fonts/DejaVuSans.ppf");
+        let font = prismtext_ppf::read_ppf(std::path::Path::new(p)).ok()?;
+        Some(
+            ["at", "g", "B", "m", "ampersand", "e", "S", "percent"]
+                .iter()
+                .filter_map(|n| font.glyph(n))
+                .map(|g| Arc::new(PreparedFigure::new(g, font.info.fill_rule).unwrap()))
+                .collect(),
+        )
+    })
+}
+
 fn figure() -> Arc<PreparedFigure> {
     let f = prismtext_ppf::parse_ppf(PAPER_D).unwrap();
     Arc::new(PreparedFigure::new(&f.glyphs[0], FillRule::EvenOdd).unwrap())
@@ -191,5 +207,60 @@ proptest! {
         // The nearest hit is the first crossing.
         let first = csg.intersect(&ray, 0.0, 100.0).map(|h| h.t);
         prop_assert_eq!(first, hits.first().map(|h| h.t));
+    }
+
+    #[test]
+    fn glyph_hits_agree_with_a_march_of_containment(
+        xf in affine(), from in unit(), at in vec3(), which in 0usize..9
+    ) {
+        // The first hit of a ray with a glyph prism must be where a fine march along the ray
+        // first finds a point inside (contains() is the 2D point-in-figure test, independent
+        // of the crossing search). Catches missed hits (holes in shadows) and early ones.
+        let s: Box<dyn Shape> = match shipped_figures() {
+            Some(figs) if which < figs.len() => {
+                // A shipped glyph (em units, about 0.7 tall), scaled to about 1 unit.
+                let pl = Placement {
+                    origin: xf.point(DVec3::new(-0.5, -0.5, 0.0)),
+                    x_axis: xf.vector(DVec3::X * 1.3),
+                    y_axis: xf.vector(DVec3::Y * 1.3),
+                    z_axis: xf.vector(DVec3::Z * 0.4),
+                };
+                Box::new(GlyphPrism::new(PrismInstance::new(figs[which].clone(), pl).unwrap(), M))
+            }
+            _ => shape(5, xf),
+        };
+        let ray = probe(&xf, from, at);
+        let hit = s.intersect(&ray, 0.0, f64::INFINITY).map(|h| h.t);
+        let steps = 4000;
+        let (t0, t1) = (0.5, 1.5);
+        let mut first_inside = None;
+        for i in 0..=steps {
+            let t = t0 + (t1 - t0) * i as f64 / steps as f64;
+            if s.contains(ray.at(t)) {
+                first_inside = Some(t);
+                break;
+            }
+        }
+        let dt = (t1 - t0) / steps as f64;
+        // A hit earlier than the march's first inside sample must open an interval thinner than
+        // the step (a corner clipped): check that interval's midpoint with contains().
+        let confirm_sliver = |t: f64| {
+            let mut all = Vec::new();
+            s.intersect_all(&ray, 0.0, f64::INFINITY, &mut all);
+            all.iter()
+                .position(|h| h.t == t)
+                .and_then(|i| all.get(i + 1))
+                .is_some_and(|next| next.t - t < dt && s.contains(ray.at((t + next.t) * 0.5)))
+        };
+        match (hit, first_inside) {
+            (None, None) => {}
+            (Some(t), Some(m)) => prop_assert!(
+                (t <= m + 1e-9 && t >= m - dt - 1e-9) || (t < m && confirm_sliver(t)),
+                "hit at {t}, first inside sample at {m}"
+            ),
+            // A hit with no inside sample: a sliver thinner than the march step.
+            (Some(t), None) => prop_assert!(t < t0 || t > t1 || confirm_sliver(t), "hit at {t} inside nothing"),
+            (None, Some(m)) => prop_assert!(false, "missed: the ray is inside at t = {m}"),
+        }
     }
 }

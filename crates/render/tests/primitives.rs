@@ -1,0 +1,61 @@
+//! Every SFF primitive, built from scene text and traced through the image centre: the centre
+//! ray must hit it (and the picture there must not be the background), with and without a
+//! transform record.
+
+use prismtext_render::build::{build_world, BuildOptions};
+use prismtext_render::shape::Shape;
+use prismtext_render::text::{FontLibrary, SearchPaths};
+
+fn scene(objects: &str) -> String {
+    format!(
+        "View\n0 0 10\n0 0 0\n0 1 0\n20 20\nColors\n0 0 0\n0.3 0.3 0.3\nLights\n1 5 5 10 1 1 1\n\n\
+         Surfaces\n1 0.9 0.5 0.2 0.9 0.9 0.9 0 0 0 1 0 0 0 0\n\nObjects\n{objects}\n\nEnd\n"
+    )
+}
+
+fn centre_hit(objects: &str) -> bool {
+    let text = scene(objects);
+    let (sc, _) = prismtext_scene::parse_scene(&text, None).expect("scene parses");
+    let mut fonts = FontLibrary::new(SearchPaths::for_scene(None));
+    let (world, _) = build_world(&sc, &mut fonts, &BuildOptions::default()).expect("builds");
+    let ray = world.camera.ray(50.0, 50.0, 100, 100);
+    world.root.intersect(&ray, 0.0, f64::INFINITY).is_some()
+}
+
+#[test]
+fn every_primitive_is_hit_through_the_centre() {
+    let cases = [
+        ("sphere", "1 1 1 0 0 0 1"),
+        ("box", "2 1 1 0 0 0 1 0.5 0.5"),
+        ("cone", "4 1 1 0 -1 0 1 0 1 0 0.2"),
+        (
+            "polygon",
+            "5 1 1 0 0 0 1 1 1 -\n3 1 2 3\n\n-1 -1 0\n1 -1 0\n0 1 0\n",
+        ),
+        (
+            "triangles",
+            "6 1 1 0 0 0 1 1 1 -\n-1 -1 0 0 0 1 1 -1 0 0 0 1 0 1 0 0 0 1\n",
+        ),
+        (
+            "patch",
+            "3 1 1 0 0 0 1 1 1 -\n1 2 3 4 5 6 7 8 9 10 11 12\n\n\
+             -1 -1 0\n-0.33 -1 0.2\n0.33 -1 0.2\n1 -1 0\n1 -0.33 0.2\n1 0.33 0.2\n\
+             1 1 0\n0.33 1 0.2\n-0.33 1 0.2\n-1 1 0\n-1 0.33 0.2\n-1 -0.33 0.2\n",
+        ),
+    ];
+    for (name, obj) in cases {
+        assert!(centre_hit(obj), "{name} is missed");
+        // Moved away by a transform (translation in the last column): now missed.
+        let moved = format!("{obj}\n65 0 1 0 0 5 0 1 0 0 0 0 1 0 0 0 0 1");
+        assert!(!centre_hit(&moved), "{name} moved by 65 is still hit");
+    }
+}
+
+#[test]
+fn csg_difference_removes_the_second_operand() {
+    // A box minus a sphere around the centre ray's path: the ray passes through the hole.
+    let hole = "66 0 0 1 1\n2 1 1 0 0 0 1 1 0.2\n66 1\n1 1 1 0 0 0 0.5\n66 2";
+    assert!(!centre_hit(hole));
+    let solid = "66 0 0 1 1\n2 1 1 0 0 0 1 1 0.2\n66 1\n1 1 1 3 0 0 0.5\n66 2";
+    assert!(centre_hit(solid));
+}
