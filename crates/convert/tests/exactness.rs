@@ -53,6 +53,7 @@ fn check_sfnt(file: &str, expect_format: &str) {
     assert_eq!(r.glyphs_in_font, n);
     assert_eq!(r.not_selected, 0);
     assert_eq!(r.written + r.skipped.len(), n, "every glyph accounted for");
+    assert!(r.skipped.is_empty(), "{:?}", r.skipped);
     assert_eq!(conv.font.glyphs.len(), r.written);
     let skipped: Vec<u32> = r.skipped.iter().map(|s| s.gid).collect();
     let gids = (0..n as u32).filter(|g| !skipped.contains(g));
@@ -80,6 +81,33 @@ fn truetype_glyphs_are_exact() {
 #[test]
 fn cff_glyphs_are_exact() {
     check_sfnt("NimbusSans-subset.otf", "OpenType CFF");
+}
+
+#[test]
+fn cff2_converts_to_the_same_outlines_as_cff() {
+    // The same subset with its charstrings converted to CFF2 by fontTools (make_test_fonts.py).
+    // ttf-parser reads no CFF2 charstring of a font without an item variation store, so these
+    // outlines come from skrifa's CFF2 interpreter: they must equal the CFF original's, read by
+    // ttf-parser, exactly (and those are checked against the source in cff_glyphs_are_exact).
+    let cff = convert(
+        &read_fixture("NimbusSans-subset.otf"),
+        &ConvertOptions::default(),
+    )
+    .unwrap();
+    let cff2 = convert(
+        &read_fixture("NimbusSans-subset-cff2.otf"),
+        &ConvertOptions::default(),
+    )
+    .unwrap();
+    assert_eq!(cff2.report.format, "OpenType CFF2");
+    assert!(cff2.report.skipped.is_empty(), "{:?}", cff2.report.skipped);
+    assert_eq!(cff.font.glyphs.len(), cff2.font.glyphs.len());
+    let drawn = cff2.font.glyphs.iter().filter(|g| !g.contours.is_empty());
+    assert!(drawn.count() > 200);
+    for (a, b) in cff.font.glyphs.iter().zip(&cff2.font.glyphs) {
+        assert_eq!(a.contours, b.contours, "/{}", a.name);
+        assert_eq!(a.advance, b.advance, "/{}", a.name);
+    }
 }
 
 #[test]

@@ -5,6 +5,10 @@
 //! projection along the extrusion simply drops `w`. The projected ray is scaled so that its
 //! largest component is ±1 (scale-free), and the ray parameter of a crossing is recovered as
 //! `t = g / (m |e|²)`, never by dividing by one small component.
+//!
+//! The winding number at the start of the needed stretch comes from the figure's grid when the
+//! grid can certify it (then only the stretch is searched, by walking the grid's cells in ray
+//! order); otherwise from the line method (every crossing on the shorter side of the stretch).
 
 use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};

@@ -1,4 +1,5 @@
-//! TrueType and OpenType (CFF, CFF2) fonts and collections, through ttf-parser; layout tables
+//! TrueType and OpenType (CFF, CFF2) fonts and collections, through ttf-parser (skrifa for the
+//! outlines ttf-parser cannot read); layout tables
 //! (GPOS, kern) and named instances through read-fonts (skrifa's parser).
 
 use skrifa::raw::{FontRef, TableProvider};
@@ -13,9 +14,13 @@ use crate::Error;
 pub(crate) struct SfntSource<'a> {
     bytes: &'a [u8],
     index: u32,
-    /// skrifa's scaler, built on first need: the second opinion on glyphs ttf-parser draws
-    /// nothing for (ttf-parser cannot tell an empty glyph from a broken one).
+    /// skrifa's scaler at the same variation location, built on first need: the second
+    /// opinion on glyphs ttf-parser draws nothing for (ttf-parser cannot tell an empty glyph
+    /// from a broken one), and the reader of outlines ttf-parser cannot read (ttf-parser 0.25
+    /// reads no CFF2 charstring of a font without an item variation store).
     second: std::cell::OnceCell<Option<skrifa::ScalerFont>>,
+    /// The axis values applied to `face`, user space, for the second reader.
+    location: Vec<(skrifa::raw::types::Tag, f32)>,
     face: Face<'a>,
     raw: Option<FontRef<'a>>,
     info: SourceInfo,
@@ -121,11 +126,13 @@ impl<'a> SfntSource<'a> {
         };
         let mut style = name_string(&face, 17).or_else(|| name_string(&face, 2));
         let mut location = Vec::new();
+        let mut axis_values = Vec::new();
         if let Some(which) = instance {
             let (coords, name) = named_instance(&face, raw.as_ref(), which)?;
             for (tag, value) in coords {
                 face.set_variation(tag, value);
                 location.push(format!("{tag}={value}"));
+                axis_values.push((skrifa::raw::types::Tag::new(&tag.to_bytes()), value));
             }
             style = Some(name);
         }
@@ -155,6 +162,7 @@ impl<'a> SfntSource<'a> {
             }
             face.set_variation(tag, v.value);
             location.push(format!("{}={}", v.axis, v.value));
+            axis_values.push((skrifa::raw::types::Tag::new(&tag.to_bytes()), v.value));
         }
         let info = SourceInfo {
             format: format.into(),
@@ -174,6 +182,7 @@ impl<'a> SfntSource<'a> {
             bytes,
             index,
             second: std::cell::OnceCell::new(),
+            location: axis_values,
             face,
             raw,
             info,
@@ -305,7 +314,7 @@ impl Source for SfntSource<'_> {
         if !sink.is_empty() {
             return Err("the outline data is malformed".into());
         }
-        self.confirm_empty(gid)
+        self.second_reading(gid, sink)
     }
 
     fn kerning(&self, wanted: &[bool]) -> RawKerning {
@@ -335,7 +344,71 @@ impl Source for SfntSource<'_> {
     }
 }
 
-/// Counts drawing commands.
+/// Feeds skrifa's path commands (f32 font units, as ttf-parser's) to the collector.
+struct SkrifaAdapter<'c>(&'c mut OutlineCollector);
+
+impl skrifa::PathSink for SkrifaAdapter<'_> {
+    fn move_to(&mut self, x: f32, y: f32) {
+        self.0.move_to(x.into(), y.into());
+    }
+    fn line_to(&mut self, x: f32, y: f32) {
+        self.0.line_to(x.into(), y.into());
+    }
+    fn quad_to(&mut self, cx: f32, cy: f32, x: f32, y: f32) {
+        self.0.quad_to(cx.into(), cy.into(), x.into(), y.into());
+    }
+    fn curve_to(&mut self, c1x: f32, c1y: f32, c2x: f32, c2y: f32, x: f32, y: f32) {
+        self.0.curve_to(
+            c1x.into(),
+            c1y.into(),
+            c2x.into(),
+            c2y.into(),
+            x.into(),
+            y.into(),
+        );
+    }
+    fn close(&mut self) {
+        self.0.close();
+    }
+}
+
+impl SfntSource<'_> {
+    /// Asks skrifa about a glyph ttf-parser drew nothing for: really empty (`Ok`, nothing
+    /// drawn), an outline only skrifa can read (drawn into `sink`), or malformed.
+    fn second_reading(&self, gid: u32, sink: &mut OutlineCollector) -> Result<(), String> {
+        let scaler = self.second.get_or_init(|| {
+            let font = skrifa::font::Font::new(self.bytes.to_vec(), self.index)?;
+            let font = if self.location.is_empty() {
+                font
+            } else {
+                font.instance_builder()
+                    .variations(self.location.iter())
+                    .build()
+            };
+            Some(skrifa::ScalerFont::unhinted(font, None))
+        });
+        let Some(scaler) = scaler else {
+            return Ok(());
+        };
+        let Some(outline) = scaler.outline(skrifa::GlyphId::new(gid)) else {
+            return Ok(());
+        };
+        let mut count = Count(0);
+        match outline.draw(skrifa::DrawMemory::Scratch, &mut count) {
+            Err(e) => Err(format!("the outline data is malformed ({e})")),
+            Ok(_) if count.0 > 0 => {
+                sink.clear();
+                outline
+                    .draw(skrifa::DrawMemory::Scratch, &mut SkrifaAdapter(sink))
+                    .map(|_| ())
+                    .map_err(|e| format!("the outline data is malformed ({e})"))
+            }
+            Ok(_) => Ok(()),
+        }
+    }
+}
+
+/// Counts drawing commands./// Counts drawing commands.
 struct Count(usize);
 
 impl skrifa::PathSink for Count {
@@ -352,26 +425,4 @@ impl skrifa::PathSink for Count {
         self.0 += 1;
     }
     fn close(&mut self) {}
-}
-
-impl SfntSource<'_> {
-    /// Asks skrifa whether a glyph ttf-parser drew nothing for is really empty.
-    fn confirm_empty(&self, gid: u32) -> Result<(), String> {
-        let scaler = self.second.get_or_init(|| {
-            skrifa::font::Font::new(self.bytes.to_vec(), self.index)
-                .map(|f| skrifa::ScalerFont::unhinted(f, None))
-        });
-        let Some(scaler) = scaler else {
-            return Ok(());
-        };
-        let Some(outline) = scaler.outline(skrifa::GlyphId::new(gid)) else {
-            return Ok(());
-        };
-        let mut count = Count(0);
-        match outline.draw(skrifa::DrawMemory::Scratch, &mut count) {
-            Err(e) => Err(format!("the outline data is malformed ({e})")),
-            Ok(_) if count.0 > 0 => Err("ttf-parser cannot read this outline".into()),
-            Ok(_) => Ok(()),
-        }
-    }
 }

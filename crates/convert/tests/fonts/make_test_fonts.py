@@ -72,3 +72,10 @@ fb.save("VarSquare.ttf")
 
 import os
 os.remove("serif.tmp.ttf"); os.remove("mono.tmp.ttf")
+
+# CFF2: the same Nimbus Sans subset with its CFF table converted to CFF2.
+from fontTools.ttLib import TTFont
+from fontTools.cffLib.CFFToCFF2 import convertCFFToCFF2
+cff2 = TTFont("NimbusSans-subset.otf")
+convertCFFToCFF2(cff2)
+cff2.save("NimbusSans-subset-cff2.otf")

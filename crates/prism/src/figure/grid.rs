@@ -410,7 +410,8 @@ impl Grid {
         let ee = line.e.dot(line.e);
         // u(g) = o_u + e_u g / ee and g(u) = (u - o_u) ee e_u (1 / e_u = e_u).
         let (g0, g1) = (line.g_a, line.g_b);
-        if !(g0 < g1) {
+        // Also true for NaN ends: nothing to walk.
+        if g0.partial_cmp(&g1) != Some(std::cmp::Ordering::Less) {
             return true;
         }
         let inv_ee = 1.0 / ee;
@@ -418,7 +419,10 @@ impl Grid {
         let (u0, u1) = (o_u + e_u * (g0 * inv_ee), o_u + e_u * (g1 * inv_ee));
         let ua = fmax(fmin(u0, u1), ax.lo_u) - pad;
         let ub = fmin(fmax(u0, u1), ax.hi_u) + pad;
-        if !(ua <= ub) {
+        if !matches!(
+            ua.partial_cmp(&ub),
+            Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+        ) {
             return true;
         }
         let slope = e_v * e_u;
@@ -582,34 +586,76 @@ fn far_from(pc: &Piece, p: Point, margin: f64) -> bool {
 
 #[cfg(test)]
 mod tests {
+    use kurbo::{Point, Vec2};
+    use prismtext_ppf::{Contour, Element, FillRule, Glyph};
+
+    use crate::figure::query::{Line, Shrink};
+    use crate::PreparedFigure;
+
+    /// A circle of four cubic arcs (radial error below 3e-4 r).
+    fn circle(cx: f64, cy: f64, r: f64) -> Contour {
+        let k = 0.552_284_749_831 * r;
+        let arcs = [
+            ((cx + r, cy), (cx + r, cy + k), (cx + k, cy + r)),
+            ((cx, cy + r), (cx - k, cy + r), (cx - r, cy + k)),
+            ((cx - r, cy), (cx - r, cy - k), (cx - k, cy - r)),
+            ((cx, cy - r), (cx + k, cy - r), (cx + r, cy - k)),
+        ];
+        Contour::new(
+            arcs.iter()
+                .map(|&(s, a, b)| Element::Cubic {
+                    start: Point::new(s.0, s.1),
+                    c1: Point::new(a.0, a.1),
+                    c2: Point::new(b.0, b.1),
+                })
+                .collect(),
+        )
+    }
+
+    /// The certified grid winding agrees with the exact geometry of a ring (two circles, even-odd)
+    /// at random points away from the outline, through random query lines, and certifies almost
+    /// all of them.
     #[test]
-    #[ignore]
-    fn grid_stats() {
-        let path = concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/rtrace/fonts/cupertin.ppf"
-        );
-        let Ok(text) = std::fs::read_to_string(path) else {
-            return;
+    fn grid_winding_matches_ring_geometry() {
+        let glyph = Glyph::new("ring", vec![circle(0.5, 0.5, 0.4), circle(0.5, 0.5, 0.2)]);
+        let fig = PreparedFigure::new(&glyph, FillRule::EvenOdd).unwrap();
+        let grid = fig.grid.as_ref().expect("grid");
+        let mut state = 0x1234_5678_9abc_def0u64;
+        let mut rnd = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
         };
-        let font = prismtext_ppf::parse_ppf(&text).unwrap();
-        let (mut cells, mut ids, mut nonempty, mut unc) = (0, 0, 0, 0);
-        for g in &font.glyphs {
-            let f = crate::PreparedFigure::new(g, prismtext_ppf::FillRule::EvenOdd).unwrap();
-            if let Some(gr) = &f.grid {
-                cells += gr.cells.len() - 1;
-                ids += gr.ids.len();
-                for k in 0..gr.cells.len() - 1 {
-                    let n = (gr.cells[k + 1].start & super::START_MASK)
-                        - (gr.cells[k].start & super::START_MASK);
-                    nonempty += (n > 0) as usize;
-                    unc += (gr.cells[k].winding == super::UNCERTIFIED) as usize;
-                }
+        let (mut decided, mut certified) = (0, 0);
+        for _ in 0..20_000 {
+            let p = Point::new(rnd() * 1.2 - 0.1, rnd() * 1.2 - 0.1);
+            let rho = (p - Point::new(0.5, 0.5)).hypot();
+            if (rho - 0.4).abs() < 1e-3 || (rho - 0.2).abs() < 1e-3 {
+                continue;
+            }
+            decided += 1;
+            let want = rho > 0.2 && rho < 0.4;
+            let ang = rnd() * std::f64::consts::TAU;
+            let d = Vec2::new(ang.cos(), ang.sin());
+            let e = d / d.x.abs().max(d.y.abs());
+            let o = p - e * (rnd() * 3.0);
+            let line = Line {
+                o,
+                e,
+                g_a: e.dot(p - o),
+                g_b: f64::INFINITY,
+                shrink: Shrink::Off,
+            };
+            if let Some(w) = grid.winding(&fig, p, &line, 1.5 * grid.eta, &mut ()) {
+                certified += 1;
+                assert_eq!(FillRule::EvenOdd.is_inside(w), want, "p = {p:?}");
+                assert_eq!(w, fig.winding_2d(p), "p = {p:?}");
             }
         }
-        println!(
-            "cells {cells} ids {ids} nonempty {nonempty} uncertified {unc} ids/nonempty {}",
-            ids as f64 / nonempty as f64
+        assert!(
+            certified as f64 >= 0.999 * decided as f64,
+            "{certified} of {decided}"
         );
     }
 }
