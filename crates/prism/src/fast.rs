@@ -81,28 +81,27 @@ pub(crate) fn intersect_local<S: Sink>(
 ) {
     let (o, d) = (local.origin, local.dir);
     sink.count(|s| s.rays += 1);
-    if !(o.is_finite() && d.is_finite()) {
+    // `x * 0` is ±0 for a finite x and NaN otherwise: one test for all six components.
+    let finite = (o.x * 0.0 + o.y * 0.0) + (o.z * 0.0 + d.x * 0.0) + (d.y * 0.0 + d.z * 0.0);
+    if finite != 0.0 {
         // NaN or infinite input: no meaningful crossing (and no panic further down).
         sink.count(|s| s.rays_rejected_early += 1);
         return;
     }
     // Step 1: the cap planes w = 0 and w = 1.
-    let (t_lo, t_hi, lo_part, hi_part) = if d.z != 0.0 {
+    // `down`: the ray enters through the top cap (w = 1) and leaves through the base.
+    let down = d.z < 0.0;
+    let (t_lo, t_hi) = if d.z != 0.0 {
         let t0 = -o.z / d.z;
         let t1 = (1.0 - o.z) / d.z;
-        if d.z > 0.0 {
-            (t0, t1, HitPart::BaseCap, HitPart::TopCap)
+        if down {
+            (t1, t0)
         } else {
-            (t1, t0, HitPart::TopCap, HitPart::BaseCap)
+            (t0, t1)
         }
     } else if o.z > 0.0 && o.z < 1.0 {
         // Parallel to the caps, between them: no cap hits (the infinite ends never match).
-        (
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            HitPart::BaseCap,
-            HitPart::TopCap,
-        )
+        (f64::NEG_INFINITY, f64::INFINITY)
     } else {
         sink.count(|s| s.rays_rejected_early += 1);
         return;
@@ -113,6 +112,7 @@ pub(crate) fn intersect_local<S: Sink>(
         sink.count(|s| s.rays_rejected_early += 1);
         return;
     }
+    let (lo_part, hi_part) = cap_parts(down);
     let start_cap = t_lo > t_min && t_lo < t_max;
     let end_cap = t_hi < t_max && t_hi > t_min;
     let o2 = Point::new(o.x, o.y);
@@ -162,8 +162,7 @@ pub(crate) fn intersect_local<S: Sink>(
                 let caps = Caps {
                     t_lo,
                     t_hi,
-                    lo_part,
-                    hi_part,
+                    down,
                     start_cap,
                     end_cap,
                 };
@@ -236,12 +235,22 @@ pub(crate) fn intersect_local<S: Sink>(
     }
 }
 
+/// The entry and exit cap parts: base then top, or top then base for a ray going down.
+#[inline(always)]
+fn cap_parts(down: bool) -> (HitPart, HitPart) {
+    if down {
+        (HitPart::TopCap, HitPart::BaseCap)
+    } else {
+        (HitPart::BaseCap, HitPart::TopCap)
+    }
+}
+
 /// The cap planes of a query.
 struct Caps {
     t_lo: f64,
     t_hi: f64,
-    lo_part: HitPart,
-    hi_part: HitPart,
+    /// See [`cap_parts`].
+    down: bool,
     start_cap: bool,
     end_cap: bool,
 }
@@ -267,7 +276,7 @@ fn stretch_walk<S: Sink>(
         && !emit(Hit {
             t: caps.t_lo,
             entering: true,
-            part: caps.lo_part,
+            part: cap_parts(caps.down).0,
         })
     {
         return;
@@ -312,7 +321,7 @@ fn stretch_walk<S: Sink>(
         emit(Hit {
             t: caps.t_hi,
             entering: false,
-            part: caps.hi_part,
+            part: cap_parts(caps.down).1,
         });
     }
 }

@@ -32,13 +32,25 @@ const SAMPLE_SHIFT: u32 = 28;
 /// Marker of a cell without a certified sample.
 const UNCERTIFIED: i32 = i32::MIN;
 
+/// Sub-cells per cell along each axis (for the quick winding answer).
+const SUB: u32 = 4;
+
 /// One cell: the winding at its sample point and where its piece ids start (low 28 bits) with
-/// the index of its sample offset (high bits).
+/// the index of its sample offset (high bits); for a cell holding pieces, a 2-bit code per
+/// `SUB × SUB` sub-cell (row-major, `SUB_*`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Cell {
     winding: i32,
     start: u32,
+    sub: u32,
 }
+
+/// Sub-cell code: some piece may pass through it (padded): use the cell's certified method.
+const SUB_PIECES: u32 = 0;
+/// Sub-cell code: no piece passes within the padding, winding number 0 throughout.
+const SUB_ZERO: u32 = 1;
+/// Sub-cell code: no piece passes within the padding, winding number 1 throughout.
+const SUB_ONE: u32 = 2;
 
 /// The grid (see the module docs).
 #[derive(Clone, Debug)]
@@ -187,15 +199,45 @@ impl Grid {
                         break;
                     }
                 }
+                let mut sub = 0u32;
+                if ids.len() > start as usize {
+                    let cell_ids = &ids[start as usize..];
+                    let sub_cell = cell / SUB as f64;
+                    for j in 0..SUB * SUB {
+                        let (sx, sy) = (j % SUB, j / SUB);
+                        let s_lo = Point::new(
+                            lo.x + cell.x * ix as f64 + sub_cell.x * sx as f64,
+                            lo.y + cell.y * iy as f64 + sub_cell.y * sy as f64,
+                        );
+                        let s_hi = s_lo + sub_cell;
+                        let (p_lo, p_hi) = (s_lo - Vec2::new(pad, pad), s_hi + Vec2::new(pad, pad));
+                        if cell_ids
+                            .iter()
+                            .any(|&k| touches(&fig.pieces[k as usize], p_lo, p_hi))
+                        {
+                            continue;
+                        }
+                        // No piece within the padding: the winding is constant over the
+                        // (padded) sub-cell, and far from rounding of the outline.
+                        let code = match fig.winding_2d(s_lo.midpoint(s_hi)) {
+                            0 => SUB_ZERO,
+                            1 => SUB_ONE,
+                            _ => SUB_PIECES,
+                        };
+                        sub |= code << (2 * j);
+                    }
+                }
                 cells.push(Cell {
                     winding,
                     start: start | (which << SAMPLE_SHIFT),
+                    sub,
                 });
             }
         }
         cells.push(Cell {
             winding: 0,
             start: ids.len() as u32,
+            sub: 0,
         });
         ids.shrink_to_fit();
         let axes = [
@@ -281,10 +323,19 @@ impl Grid {
             // Farther than eta from every piece (NaN lands here too, and is caught later).
             return if p.is_finite() { Some(0) } else { None };
         }
-        let ix = (((p.x - self.lo.x) * self.inv_cell.x) as u32).min(self.nx - 1);
-        let iy = (((p.y - self.lo.y) * self.inv_cell.y) as u32).min(self.ny - 1);
+        // Sub-cell coordinates (times SUB, a power of two: the cell index is the same as
+        // without the sub-cells).
+        let jx =
+            (((p.x - self.lo.x) * (self.inv_cell.x * SUB as f64)) as u32).min(self.nx * SUB - 1);
+        let jy =
+            (((p.y - self.lo.y) * (self.inv_cell.y * SUB as f64)) as u32).min(self.ny * SUB - 1);
+        let (ix, iy) = (jx / SUB, jy / SUB);
         let k = (iy * self.nx + ix) as usize;
         let cell = self.cells[k];
+        let code = (cell.sub >> (2 * ((jy % SUB) * SUB + jx % SUB))) & 3;
+        if code != SUB_PIECES {
+            return Some((code == SUB_ONE) as i32);
+        }
         if cell.winding == UNCERTIFIED {
             return None;
         }
