@@ -19,6 +19,8 @@ pub(crate) struct SfntSource<'a> {
     /// from a broken one), and the reader of outlines ttf-parser cannot read (ttf-parser 0.25
     /// reads no CFF2 charstring of a font without an item variation store).
     second: std::cell::OnceCell<Option<skrifa::ScalerFont>>,
+    /// Whether the outlines are CFF2 (the only ones skrifa draws in ttf-parser's place).
+    cff2: bool,
     /// The axis values applied to `face`, user space, for the second reader.
     location: Vec<(skrifa::raw::types::Tag, f32)>,
     face: Face<'a>,
@@ -183,6 +185,7 @@ impl<'a> SfntSource<'a> {
             index,
             second: std::cell::OnceCell::new(),
             location: axis_values,
+            cff2: format == "OpenType CFF2",
             face,
             raw,
             info,
@@ -374,7 +377,7 @@ impl skrifa::PathSink for SkrifaAdapter<'_> {
 
 impl SfntSource<'_> {
     /// Asks skrifa about a glyph ttf-parser drew nothing for: really empty (`Ok`, nothing
-    /// drawn), an outline only skrifa can read (drawn into `sink`), or malformed.
+    /// drawn), a CFF2 outline only skrifa can read (drawn into `sink`), or unreadable.
     fn second_reading(&self, gid: u32, sink: &mut OutlineCollector) -> Result<(), String> {
         let scaler = self.second.get_or_init(|| {
             let font = skrifa::font::Font::new(self.bytes.to_vec(), self.index)?;
@@ -396,6 +399,10 @@ impl SfntSource<'_> {
         let mut count = Count(0);
         match outline.draw(skrifa::DrawMemory::Scratch, &mut count) {
             Err(e) => Err(format!("the outline data is malformed ({e})")),
+            // ttf-parser's one known gap is CFF2 without an item variation store; elsewhere
+            // an outline only skrifa reads is damaged data (skrifa draws garbage glyf bytes
+            // leniently), so it is skipped with the reason.
+            Ok(_) if count.0 > 0 && !self.cff2 => Err("ttf-parser cannot read this outline".into()),
             Ok(_) if count.0 > 0 => {
                 sink.clear();
                 outline
