@@ -80,8 +80,10 @@ impl Picture {
             for v in c.map(f64::from) {
                 let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
                 out.push(match enc {
-                    Encoding::Direct => (v * 256.0).round().min(255.0) as u8,
-                    Encoding::Srgb => (srgb_encode(v) * 255.0).round() as u8,
+                    // `x + 0.5` truncated is `x.round()` for 0 <= x <= 256 (the addition is
+                    // exact there), without the libm call `round` is on baseline x86-64.
+                    Encoding::Direct => ((v * 256.0 + 0.5) as u32).min(255) as u8,
+                    Encoding::Srgb => (srgb_encode(v) * 255.0 + 0.5) as u8,
                 });
             }
         }

@@ -3,6 +3,7 @@
 //! for traversal. It is itself a [`Shape`] (a list of shapes is their union), so lists nest and
 //! the integrator holds one.
 
+use arrayvec::ArrayVec;
 use glam::DVec3;
 
 use super::build::{build_node, BuildPrim, Node2};
@@ -123,18 +124,16 @@ impl Bvh {
         }
         let q = WideRay::new(ray);
         let tmin32 = f32_down(t_min);
-        let mut stack_node = [0u32; STACK];
-        let mut stack_t = [0f32; STACK];
-        stack_t[0] = f32::NEG_INFINITY;
-        let mut sp = 1usize;
-        while sp > 0 {
-            sp -= 1;
-            let (node, t_enter) = (stack_node[sp] as usize, stack_t[sp]);
+        // (node, entry distance); ArrayVec leaves the slots uninitialised (no 512-byte clear
+        // per ray, which cost as much as a node test).
+        let mut stack: ArrayVec<(u32, f32), STACK> = ArrayVec::new();
+        stack.push((0, f32::NEG_INFINITY));
+        while let Some((node, t_enter)) = stack.pop() {
             let tmax32 = f32_up(t_max);
             if t_enter > tmax32 {
                 continue;
             }
-            let nd = &self.nodes[node];
+            let nd = &self.nodes[node as usize];
             let t = q.test(nd, tmin32, tmax32);
             // Hit lanes, sorted by entry distance (at most four: insertion sort).
             let mut order = [(0usize, 0f32); 4];
@@ -164,14 +163,8 @@ impl Bvh {
                 }
             }
             for &(l, tl) in order[..n].iter().rev() {
-                if nd.count[l] == 0 {
-                    if sp < STACK {
-                        stack_node[sp] = nd.child[l];
-                        stack_t[sp] = tl;
-                        sp += 1;
-                    } else {
-                        self.traverse_from(nd.child[l] as usize, &q, t_min, &mut t_max, &mut visit);
-                    }
+                if nd.count[l] == 0 && stack.try_push((nd.child[l], tl)).is_err() {
+                    self.traverse_from(nd.child[l] as usize, &q, t_min, &mut t_max, &mut visit);
                 }
             }
         }

@@ -1,9 +1,11 @@
 //! 4-wide nodes with f32 boxes in structure-of-arrays layout: one node test is four box tests
-//! that the compiler turns into SIMD lanes.
+//! in SIMD lanes (glam's `Vec4`, SSE on x86-64, NEON on aarch64, scalar elsewhere).
 //!
 //! Precision: the f32 boxes are rounded outward from the f64 ones, and each ray widens every
 //! box by twice the f32 rounding of its origin before the slab test, so a box test can only err
 //! on the side of a hit (the leaf tests, in f64, decide).
+
+use glam::Vec4;
 
 use crate::geometry::{Aabb, Ray};
 
@@ -15,10 +17,10 @@ pub(super) const EMPTY: u32 = u32::MAX;
 /// A node with up to four children.
 #[derive(Clone, Copy, Debug)]
 pub(super) struct Node4 {
-    /// `min[axis][lane]`, rounded down.
-    min: [[f32; 4]; 3],
-    /// `max[axis][lane]`, rounded up.
-    max: [[f32; 4]; 3],
+    /// `min[axis]`, one lane per child, rounded down.
+    min: [Vec4; 3],
+    /// `max[axis]`, one lane per child, rounded up.
+    max: [Vec4; 3],
     /// Per lane: a node index (`count == 0`), the first primitive (`count > 0`), or [`EMPTY`].
     pub child: [u32; 4],
     /// Per lane: number of primitives of a leaf child, 0 for an interior child.
@@ -60,8 +62,8 @@ fn up(x: f64) -> f32 {
 impl Node4 {
     /// Empty lanes span [+inf, +inf]: every ray misses them, without a branch.
     const VOID: Node4 = Node4 {
-        min: [[f32::INFINITY; 4]; 3],
-        max: [[f32::INFINITY; 4]; 3],
+        min: [Vec4::INFINITY; 3],
+        max: [Vec4::INFINITY; 3],
         child: [EMPTY; 4],
         count: [0; 4],
     };
@@ -126,12 +128,14 @@ fn fill(bin: &[Node2], b: usize, slot: usize, out: &mut Vec<Node4>) {
     }
 }
 
-/// A ray prepared for the 4-wide slab test.
+/// A ray prepared for the 4-wide slab test: per axis, the origin lowered and raised by the
+/// widening, and the inverse direction, each splatted over the lanes.
 pub(super) struct WideRay {
-    origin: [f32; 3],
-    inv: [f32; 3],
-    /// Per axis: how much every box is widened (origin rounding, twice).
-    widen: [f32; 3],
+    /// `origin + widen` (subtracted from the box minima).
+    lo: [Vec4; 3],
+    /// `origin - widen` (subtracted from the box maxima).
+    hi: [Vec4; 3],
+    inv: [Vec4; 3],
 }
 
 /// Relative padding of the exit distance (the f32 products round).
@@ -140,48 +144,45 @@ const EXIT_PAD: f32 = 4.0 * f32::EPSILON;
 impl WideRay {
     #[inline(always)]
     pub fn new(ray: &Ray) -> Self {
-        let mut origin = [0.0; 3];
-        let mut inv = [0.0; 3];
-        let mut widen = [0.0; 3];
+        let mut lo = [Vec4::ZERO; 3];
+        let mut hi = [Vec4::ZERO; 3];
+        let mut inv = [Vec4::ZERO; 3];
         for k in 0..3 {
             let o = ray.origin[k];
             let of = o as f32;
-            origin[k] = of;
-            // Twice the error of the f32 origin, plus the rounding of (box - origin).
-            widen[k] = 2.0 * ((of as f64 - o).abs() as f32);
+            // Twice the error of the f32 origin, plus two f32 epsilons of it: the sums
+            // `of ± w` round by at most half an epsilon of `|of|` (w is at most about an ulp of
+            // `of`), so the widened origins still lie outside `o ± |of - o|`, and the box
+            // padding absorbs the rounding of (box - origin) as before.
+            let w = 2.0 * ((of as f64 - o).abs() as f32) + 2.0 * f32::EPSILON * of.abs();
+            lo[k] = Vec4::splat(of + w);
+            hi[k] = Vec4::splat(of - w);
             let d = ray.dir[k] as f32;
             // A zero (or denormal) component gets a huge finite inverse instead of inf, so
             // that 0 * inv is never NaN.
-            inv[k] = if d.abs() < 1e-30 {
+            inv[k] = Vec4::splat(if d.abs() < 1e-30 {
                 1e30f32.copysign(d)
             } else {
                 1.0 / d
-            };
+            });
         }
-        WideRay { origin, inv, widen }
+        WideRay { lo, hi, inv }
     }
 
     /// Entry distances of the four lanes into `(t_min, t_max)`, `f32::INFINITY` for a miss.
     #[inline(always)]
     pub fn test(&self, n: &Node4, t_min: f32, t_max: f32) -> [f32; 4] {
-        let mut tn = [t_min; 4];
-        let mut tf = [t_max; 4];
+        let mut tn = Vec4::splat(t_min);
+        let mut tf = Vec4::splat(t_max);
         for k in 0..3 {
-            let (o, inv, w) = (self.origin[k], self.inv[k], self.widen[k]);
-            for l in 0..4 {
-                let a = (n.min[k][l] - o - w) * inv;
-                let b = (n.max[k][l] - o + w) * inv;
-                // Branch-free (min/max become SIMD instructions); no NaN can occur: the
-                // inverse is finite and non-zero, the void lanes' infinities stay infinite.
-                tn[l] = tn[l].max(a.min(b));
-                tf[l] = tf[l].min(a.max(b));
-            }
+            let a = (n.min[k] - self.lo[k]) * self.inv[k];
+            let b = (n.max[k] - self.hi[k]) * self.inv[k];
+            // No NaN can occur: the inverse is finite and non-zero, the void lanes'
+            // infinities stay infinite.
+            tn = tn.max(a.min(b));
+            tf = tf.min(a.max(b));
         }
-        let mut out = [f32::INFINITY; 4];
-        for l in 0..4 {
-            let hit = tn[l] <= tf[l] + tf[l].abs() * EXIT_PAD;
-            out[l] = if hit { tn[l] } else { f32::INFINITY };
-        }
-        out
+        let hit = tn.cmple(tf + tf.abs() * EXIT_PAD);
+        Vec4::select(hit, tn, Vec4::INFINITY).to_array()
     }
 }
