@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use crate::geometry::{robust, Ray};
-use crate::material::Rgb;
+use crate::material::{Coefficients, Rgb};
 use crate::shape::Shape;
 use crate::world::World;
 
@@ -184,6 +184,8 @@ impl Media {
 pub struct Integrator<'w> {
     world: &'w World,
     opts: TraceOptions,
+    /// The surface coefficients of each material, derived once instead of at every hit.
+    coefficients: Vec<Coefficients>,
 }
 
 /// A deterministic hash (splitmix64), so area-light jitter depends only on where a sample is,
@@ -204,7 +206,16 @@ fn unit_f64(h: u64) -> f64 {
 impl<'w> Integrator<'w> {
     /// Creates an integrator.
     pub fn new(world: &'w World, opts: TraceOptions) -> Self {
-        Integrator { world, opts }
+        let coefficients = world
+            .materials
+            .iter()
+            .map(|m| m.surface.coefficients())
+            .collect();
+        Integrator {
+            world,
+            opts,
+            coefficients,
+        }
     }
 
     /// The colour seen along a camera ray; `seed` identifies the sample (for area-light
@@ -228,10 +239,12 @@ impl<'w> Integrator<'w> {
             return world.background;
         };
         let s = hit.surface(ray);
-        let Some(mat) = world.materials.get(s.material.0 as usize) else {
+        let (Some(mat), Some(k)) = (
+            world.materials.get(s.material.0 as usize),
+            self.coefficients.get(s.material.0 as usize),
+        ) else {
             return world.background;
         };
-        let k = mat.surface.coefficients();
         let dir = ray.dir.normalize();
         let view = -dir;
         // Which side the ray arrives from, by the geometric normal (robust for open surfaces).
