@@ -330,7 +330,7 @@ fn stretch_walk<S: Sink>(
 #[inline]
 fn stretch_query<S: Sink>(fig: &PreparedFigure, line: &mut Line, buf: &mut CrossBuf, sink: &mut S) {
     let done = fig
-        .grid
+        .walk_grid
         .as_ref()
         .is_some_and(|g| g.stretch_query(fig, line, buf, sink));
     if !done {

@@ -21,8 +21,12 @@ use crate::stats::Sink;
 
 /// Relative tolerance (of the figure's size) within which a crossing is "near" a query point.
 const ETA_REL: f64 = 1e-6;
-/// Cells per piece aimed at (more cells: fewer pieces per cell, more memory).
-const CELLS_PER_PIECE: usize = 16;
+/// Cells per piece aimed at (more cells: fewer pieces per cell, more memory). The winding grid
+/// wants small cells (a start point's cell then rarely holds a piece near it); the walk wants
+/// few columns per stretch, so it has its own coarser grid.
+const CELLS_PER_PIECE: usize = 32;
+/// Cells per piece of the walk's grid.
+const WALK_CELLS_PER_PIECE: usize = 4;
 /// Most cells along one axis.
 const MAX_SIDE: usize = 64;
 /// Bits of `Cell::start` holding the id list start; the bits above hold the sample index.
@@ -144,6 +148,17 @@ impl Grid {
     /// Builds the grid of a figure (whose pieces and line queries are ready). `None` when the
     /// figure has no area to grid or too many pieces for 16-bit ids.
     pub(crate) fn build(fig: &PreparedFigure) -> Option<Grid> {
+        Self::build_with(fig, CELLS_PER_PIECE, true)
+    }
+
+    /// The coarser grid the stretch walks use (piece lists only: no samples, no sub-cell codes).
+    pub(crate) fn build_walk(fig: &PreparedFigure) -> Option<Grid> {
+        Self::build_with(fig, WALK_CELLS_PER_PIECE, false)
+    }
+
+    /// A grid with about `cells_per_piece` cells per piece; `samples`: with the certified
+    /// samples and sub-cell codes (else every cell is uncertified).
+    fn build_with(fig: &PreparedFigure, cells_per_piece: usize, samples: bool) -> Option<Grid> {
         let n = fig.pieces.len();
         if n == 0 || n > u16::MAX as usize || n * MAX_SIDE * MAX_SIDE > START_MASK as usize {
             return None;
@@ -156,7 +171,7 @@ impl Grid {
         }
         let eta = ETA_REL * scale;
         // Roughly square cells, about CELLS_PER_PIECE per piece.
-        let target = (CELLS_PER_PIECE * n).clamp(4, MAX_SIDE * MAX_SIDE) as f64;
+        let target = (cells_per_piece * n).clamp(4, MAX_SIDE * MAX_SIDE) as f64;
         let (w, h) = (size.x.max(1e-3 * scale), size.y.max(1e-3 * scale));
         let nx = ((target * w / h).sqrt().round() as usize).clamp(1, MAX_SIDE);
         let ny = ((target / nx as f64).round() as usize).clamp(1, MAX_SIDE);
@@ -188,7 +203,8 @@ impl Grid {
                 }
                 let mut winding = UNCERTIFIED;
                 let mut which = 0u32;
-                for (i, (fx, fy)) in SAMPLE_OFFSETS.into_iter().enumerate() {
+                let offsets = if samples { &SAMPLE_OFFSETS[..] } else { &[] };
+                for (i, &(fx, fy)) in offsets.iter().enumerate() {
                     let s = Point::new(
                         lo.x + cell.x * (ix as f64 + fx),
                         lo.y + cell.y * (iy as f64 + fy),
@@ -200,7 +216,7 @@ impl Grid {
                     }
                 }
                 let mut sub = 0u32;
-                if ids.len() > start as usize {
+                if samples && ids.len() > start as usize {
                     let cell_ids = &ids[start as usize..];
                     let sub_cell = cell / SUB as f64;
                     for j in 0..SUB * SUB {

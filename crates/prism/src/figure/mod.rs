@@ -30,6 +30,8 @@ pub struct PreparedFigure {
     pub(crate) piece_hi: Point,
     /// Certified winding numbers by cell (`None` for an empty figure).
     pub(crate) grid: Option<grid::Grid>,
+    /// The coarser grid of the stretch walks (piece lists only).
+    pub(crate) walk_grid: Option<grid::Grid>,
 }
 
 impl PreparedFigure {
@@ -97,8 +99,10 @@ impl PreparedFigure {
             piece_lo,
             piece_hi,
             grid: None,
+            walk_grid: None,
         };
         fig.grid = grid::Grid::build(&fig);
+        fig.walk_grid = grid::Grid::build_walk(&fig);
         Ok(fig)
     }
 
@@ -183,6 +187,10 @@ impl PreparedFigure {
             + self.verts.capacity() * std::mem::size_of::<Point>()
             + self
                 .grid
+                .as_ref()
+                .map_or(0, |g| g.memory_bytes() - std::mem::size_of::<grid::Grid>())
+            + self
+                .walk_grid
                 .as_ref()
                 .map_or(0, |g| g.memory_bytes() - std::mem::size_of::<grid::Grid>())
     }
