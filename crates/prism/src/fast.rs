@@ -94,11 +94,8 @@ pub(crate) fn intersect_local<S: Sink>(
     let (t_lo, t_hi) = if d.z != 0.0 {
         let t0 = -o.z / d.z;
         let t1 = (1.0 - o.z) / d.z;
-        if down {
-            (t1, t0)
-        } else {
-            (t0, t1)
-        }
+        // Ordered without a branch on the (unpredictable) direction; never NaN here.
+        (t0.min(t1), t0.max(t1))
     } else if o.z > 0.0 && o.z < 1.0 {
         // Parallel to the caps, between them: no cap hits (the infinite ends never match).
         (f64::NEG_INFINITY, f64::INFINITY)

@@ -73,11 +73,11 @@ pub(crate) fn bracketed_root(
         if v == 0.0 {
             return (s, iters);
         }
-        if (v >= 0.0) == lo_above {
-            lo = s;
-        } else {
-            hi = s;
-        }
+        // The bracket update by bit selection: its side is data-dependent (unpredictable).
+        let m = 0u64.wrapping_sub(((v >= 0.0) == lo_above) as u64);
+        let (sb, lb, hb) = (s.to_bits(), lo.to_bits(), hi.to_bits());
+        lo = f64::from_bits((sb & m) | (lb & !m));
+        hi = f64::from_bits((hb & m) | (sb & !m));
         let newton = s - v / dv;
         if newton > lo && newton < hi {
             let step = (newton - s).abs();

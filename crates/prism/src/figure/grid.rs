@@ -331,10 +331,11 @@ impl Grid {
         sink: &mut S,
     ) -> Option<i32> {
         let eta = self.eta;
-        if !(p.x >= self.lo.x - eta
-            && p.x <= self.hi.x + eta
-            && p.y >= self.lo.y - eta
-            && p.y <= self.hi.y + eta)
+        // (Non-short-circuit: one branch.)
+        if !((p.x >= self.lo.x - eta)
+            & (p.x <= self.hi.x + eta)
+            & (p.y >= self.lo.y - eta)
+            & (p.y <= self.hi.y + eta))
         {
             // Farther than eta from every piece (NaN lands here too, and is caught later).
             return if p.is_finite() { Some(0) } else { None };
@@ -495,17 +496,15 @@ impl Grid {
         let slope = e_v * e_u;
         // The line misses the grid's v-range over that u-range: nothing to find.
         let (va, vb) = (o_v + (ua - o_u) * slope, o_v + (ub - o_u) * slope);
-        if fmax(va, vb) < ax.lo_v - pad || fmin(va, vb) > ax.hi_v + pad {
+        if (fmax(va, vb) < ax.lo_v - pad) | (fmin(va, vb) > ax.hi_v + pad) {
             return true;
         }
         let last = ax.n_u - 1;
         let col = |u: f64| (((u - ax.lo_u) * ax.inv_u) as i32).clamp(0, last);
         let forward = e_u > 0.0;
-        let (c_first, c_last, step) = if forward {
-            (col(ua), col(ub), 1)
-        } else {
-            (col(ub), col(ua), -1)
-        };
+        let (ca, cb) = (col(ua), col(ub));
+        let (c_first, c_last) = ([cb, ca][forward as usize], [ca, cb][forward as usize]);
+        let step = 2 * forward as i32 - 1;
         let g_per_u = ee * e_u;
         // g1 may be +inf: the position scale comes from the clipped u-range.
         let g_scale = fmax(((ua - o_u) * g_per_u).abs(), ((ub - o_u) * g_per_u).abs());
@@ -554,7 +553,7 @@ impl Grid {
                 break;
             }
             // Past the column's far edge every unvisited piece's crossings lie at g beyond it.
-            let far_u = if forward { b1 } else { b0 };
+            let far_u = [b0, b1][forward as usize];
             if line.g_b <= (far_u - o_u) * g_per_u - pad_g {
                 break;
             }

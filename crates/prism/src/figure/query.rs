@@ -240,7 +240,9 @@ pub(crate) fn piece_step<S: Sink, C: CrossingSink>(
     sink: &mut S,
 ) -> i32 {
     let same = (h_prev >= 0.0) == (h_next >= 0.0);
-    if !same || (pc.cubic && (h_prev.abs() <= pc.hull_margin || h_next.abs() <= pc.hull_margin)) {
+    // One data-dependent branch (non-short-circuit operators).
+    let near = (h_prev.abs() <= pc.hull_margin) | (h_next.abs() <= pc.hull_margin);
+    if !same | (pc.cubic & near) {
         piece_crossings(pc, index, h_prev, h_next, line, out, sink)
     } else {
         sink.count(|s| {
@@ -333,7 +335,8 @@ pub(crate) fn piece_crossings<S: Sink, C: CrossingSink>(
     let f = Cubic::from_bernstein([h0, h1, h2, h3]);
     // Cut [0, 1] where h' = 0 (Bernstein coefficients of h'/3: q0, q1, q2).
     let (q0, q1, q2) = (h1 - h0, h2 - h1, h3 - h2);
-    let monotone = (q0 >= 0.0 && q1 >= 0.0 && q2 >= 0.0) || (q0 <= 0.0 && q1 <= 0.0 && q2 <= 0.0);
+    let monotone =
+        ((q0 >= 0.0) & (q1 >= 0.0) & (q2 >= 0.0)) | ((q0 <= 0.0) & (q1 <= 0.0) & (q2 <= 0.0));
     let mut cuts = [0.0, 1.0, 1.0, 1.0];
     let mut vals = [h0, h3, h3, h3];
     let mut n = 2;
