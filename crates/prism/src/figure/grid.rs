@@ -118,6 +118,17 @@ fn fmax(a: f64, b: f64) -> f64 {
     }
 }
 
+/// `x` clamped to `[0, hi]` (`hi >= 0`), by selects (`Ord::clamp` is not always inlined).
+#[inline(always)]
+fn iclamp(x: i32, hi: i32) -> i32 {
+    let x = if x < 0 { 0 } else { x };
+    if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
 /// Sample point offsets within a cell (fractions), tried in order: off the cell's centre so that
 /// round coordinates of font outlines do not fall on it.
 const SAMPLE_OFFSETS: [(f64, f64); 5] = [
@@ -500,7 +511,7 @@ impl Grid {
             return true;
         }
         let last = ax.n_u - 1;
-        let col = |u: f64| (((u - ax.lo_u) * ax.inv_u) as i32).clamp(0, last);
+        let col = |u: f64| iclamp(((u - ax.lo_u) * ax.inv_u) as i32, last);
         let forward = e_u > 0.0;
         let (ca, cb) = (col(ua), col(ub));
         let (c_first, c_last) = ([cb, ca][forward as usize], [ca, cb][forward as usize]);
@@ -524,8 +535,8 @@ impl Grid {
                 let cu0 = fmax(b0 - pad, ua);
                 let cu1 = fmin(b1 + pad, ub);
                 let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
-                let r0 = (((fmin(va, vb) - pad - ax.lo_v) * ax.inv_v) as i32).clamp(0, last_v);
-                let r1 = (((fmax(va, vb) + pad - ax.lo_v) * ax.inv_v) as i32).clamp(0, last_v);
+                let r0 = iclamp(((fmin(va, vb) - pad - ax.lo_v) * ax.inv_v) as i32, last_v);
+                let r1 = iclamp(((fmax(va, vb) + pad - ax.lo_v) * ax.inv_v) as i32, last_v);
                 let mut rows = occ & (u64::MAX >> (63 - r1)) & (u64::MAX << r0);
                 let base = c as u32 * ax.stride_u;
                 while rows != 0 {
