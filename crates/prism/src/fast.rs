@@ -255,7 +255,7 @@ struct Caps {
 /// The walk when the winding `w` at the stretch start `g_a` is known: crossings are only searched
 /// inside the stretch (forward; nearest-hit queries shrink it to the first crossing found).
 #[allow(clippy::too_many_arguments)]
-#[inline]
+#[inline(always)]
 fn stretch_walk<S: Sink>(
     fig: &PreparedFigure,
     line: &Line,

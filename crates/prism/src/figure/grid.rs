@@ -332,7 +332,7 @@ impl Grid {
     /// the query line `line` (through the ray's projected origin), or `None` when `p` is too
     /// near the outline (or its cell has no certified sample): then the caller uses the line
     /// method. `eta_g` is the near-tolerance in units of `g` along `line`.
-    #[inline]
+    #[inline(always)]
     pub(crate) fn winding<S: Sink>(
         &self,
         fig: &PreparedFigure,
@@ -364,6 +364,23 @@ impl Grid {
         if code != SUB_PIECES {
             return Some((code == SUB_ONE) as i32);
         }
+        self.winding_near(fig, p, line, eta_g, (ix, iy, k), sink)
+    }
+
+    /// The rest of [`Grid::winding`] for a point in a sub-cell that pieces pass through (kept
+    /// out of line: the common cases above then cost no call).
+    #[inline(never)]
+    fn winding_near<S: Sink>(
+        &self,
+        fig: &PreparedFigure,
+        p: Point,
+        line: &Line,
+        eta_g: f64,
+        (ix, iy, k): (u32, u32, usize),
+        sink: &mut S,
+    ) -> Option<i32> {
+        let eta = self.eta;
+        let cell = self.cells[k];
         if cell.winding == UNCERTIFIED {
             return None;
         }
