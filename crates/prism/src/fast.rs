@@ -49,7 +49,7 @@ impl CrossBuf {
 }
 
 /// Insertion sort by position: the lists are short, and it is stable.
-#[inline]
+#[inline(always)]
 fn sort_by_g(xs: &mut [Crossing]) {
     if xs.len() > 32 {
         xs.sort_by(|a, b| a.g.total_cmp(&b.g));
@@ -377,7 +377,7 @@ fn to_forward(w_raw: i32, forward: bool, buf: &mut CrossBuf) -> i32 {
 
 /// Applies the group of equal-position crossings starting at `i`; returns the index after it
 /// and the hit if the inside state flipped.
-#[inline]
+#[inline(always)]
 fn group_flip(
     fig: &PreparedFigure,
     xs: &[Crossing],

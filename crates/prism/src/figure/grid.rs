@@ -253,6 +253,13 @@ impl Grid {
                         };
                         sub |= code << (2 * j);
                     }
+                } else if samples && (winding == 0 || winding == 1) {
+                    // No piece within the padding of the cell: its sample's winding holds
+                    // throughout (as `winding` answers for an empty cell), now without a call.
+                    let code = if winding == 0 { SUB_ZERO } else { SUB_ONE };
+                    for j in 0..SUB * SUB {
+                        sub |= code << (2 * j);
+                    }
                 }
                 cells.push(Cell {
                     winding,
