@@ -29,24 +29,67 @@ const CELLS_PER_PIECE: usize = 32;
 const WALK_CELLS_PER_PIECE: usize = 4;
 /// Most cells along one axis.
 const MAX_SIDE: usize = 64;
-/// Bits of `Cell::start` holding the id list start; the bits above hold the sample index.
+/// Bits of `Cell::packed` holding the id list start (bits 21..24 hold the sample index, bits
+/// 24..32 the sample's winding number as an `i8`).
 const START_MASK: u32 = (1 << SAMPLE_SHIFT) - 1;
 /// See `START_MASK`.
-const SAMPLE_SHIFT: u32 = 28;
-/// Marker of a cell without a certified sample.
+const SAMPLE_SHIFT: u32 = 21;
+/// See `START_MASK`.
+const WINDING_SHIFT: u32 = 24;
+/// Marker of a cell without a certified sample (also for a winding number beyond ±127).
 const UNCERTIFIED: i32 = i32::MIN;
+/// The stored form of [`UNCERTIFIED`].
+const UNCERTIFIED_I8: i8 = i8::MIN;
 
 /// Sub-cells per cell along each axis (for the quick winding answer).
 const SUB: u32 = 4;
 
-/// One cell: the winding at its sample point and where its piece ids start (low 28 bits) with
-/// the index of its sample offset (high bits); for a cell holding pieces, a 2-bit code per
-/// `SUB × SUB` sub-cell (row-major, `SUB_*`).
+/// One cell (8 bytes): where its piece ids start, the index of its sample offset and the
+/// winding number at the sample (packed, see `START_MASK`); for a cell holding pieces, a 2-bit
+/// code per `SUB × SUB` sub-cell (row-major, `SUB_*`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) struct Cell {
-    winding: i32,
-    start: u32,
+    packed: u32,
     sub: u32,
+}
+
+impl Cell {
+    fn new(start: u32, which: u32, winding: i32, sub: u32) -> Cell {
+        let w = if winding == UNCERTIFIED || !(-127..=127).contains(&winding) {
+            UNCERTIFIED_I8
+        } else {
+            winding as i8
+        };
+        Cell {
+            packed: (start & START_MASK)
+                | (which << SAMPLE_SHIFT)
+                | ((w as u8 as u32) << WINDING_SHIFT),
+            sub,
+        }
+    }
+
+    /// Start of the cell's piece ids.
+    #[inline(always)]
+    fn start(&self) -> usize {
+        (self.packed & START_MASK) as usize
+    }
+
+    /// Index of the sample offset.
+    #[inline(always)]
+    fn sample(&self) -> usize {
+        ((self.packed >> SAMPLE_SHIFT) & 7) as usize
+    }
+
+    /// The winding number at the sample, or [`UNCERTIFIED`].
+    #[inline(always)]
+    fn winding(&self) -> i32 {
+        let w = (self.packed >> WINDING_SHIFT) as u8 as i8;
+        if w == UNCERTIFIED_I8 {
+            UNCERTIFIED
+        } else {
+            w as i32
+        }
+    }
 }
 
 /// Sub-cell code: some piece may pass through it (padded): use the cell's certified method.
@@ -171,7 +214,7 @@ impl Grid {
     /// samples and sub-cell codes (else every cell is uncertified).
     fn build_with(fig: &PreparedFigure, cells_per_piece: usize, samples: bool) -> Option<Grid> {
         let n = fig.pieces.len();
-        if n == 0 || n > u16::MAX as usize || n * MAX_SIDE * MAX_SIDE > START_MASK as usize {
+        if n == 0 || n > u16::MAX as usize {
             return None;
         }
         let (lo, hi) = (fig.piece_lo, fig.piece_hi);
@@ -261,18 +304,13 @@ impl Grid {
                         sub |= code << (2 * j);
                     }
                 }
-                cells.push(Cell {
-                    winding,
-                    start: start | (which << SAMPLE_SHIFT),
-                    sub,
-                });
+                cells.push(Cell::new(start, which, winding, sub));
             }
         }
-        cells.push(Cell {
-            winding: 0,
-            start: ids.len() as u32,
-            sub: 0,
-        });
+        if ids.len() > START_MASK as usize {
+            return None;
+        }
+        cells.push(Cell::new(ids.len() as u32, 0, 0, 0));
         ids.shrink_to_fit();
         let axes = [
             Axis {
@@ -306,7 +344,7 @@ impl Grid {
         for iy in 0..ny {
             for ix in 0..nx {
                 let k = iy * nx + ix;
-                if cells[k + 1].start & START_MASK > cells[k].start & START_MASK {
+                if cells[k + 1].start() > cells[k].start() {
                     occupied[0][ix] |= 1 << iy;
                     occupied[1][iy] |= 1 << ix;
                 }
@@ -388,13 +426,13 @@ impl Grid {
     ) -> Option<i32> {
         let eta = self.eta;
         let cell = self.cells[k];
-        if cell.winding == UNCERTIFIED {
+        let cell_winding = cell.winding();
+        if cell_winding == UNCERTIFIED {
             return None;
         }
-        let ids = &self.ids
-            [(cell.start & START_MASK) as usize..(self.cells[k + 1].start & START_MASK) as usize];
+        let ids = &self.ids[cell.start()..self.cells[k + 1].start()];
         if ids.is_empty() {
-            return Some(cell.winding);
+            return Some(cell_winding);
         }
         // 1. No crossing of the ray's own line within eta of p.
         let (g_lo, g_hi) = (line.g_a - eta_g, line.g_a + eta_g);
@@ -427,7 +465,7 @@ impl Grid {
             return None;
         }
         // 2. The segment p -> sample: its crossings give the winding difference.
-        let (fx, fy) = SAMPLE_OFFSETS[(cell.start >> SAMPLE_SHIFT) as usize];
+        let (fx, fy) = SAMPLE_OFFSETS[cell.sample()];
         let s = Point::new(
             self.lo.x + self.cell.x * (ix as f64 + fx),
             self.lo.y + self.cell.y * (iy as f64 + fy),
@@ -435,7 +473,7 @@ impl Grid {
         let d = s - p;
         let m = d.x.abs().max(d.y.abs());
         if m == 0.0 {
-            return Some(cell.winding);
+            return Some(cell_winding);
         }
         let e = Vec2::new(d.x / m, d.y / m);
         let g_s = e.dot(d);
@@ -479,7 +517,7 @@ impl Grid {
                 acc += c.sign;
             }
         }
-        Some(cell.winding - acc)
+        Some(cell_winding - acc)
     }
 }
 
@@ -567,10 +605,7 @@ impl Grid {
                     let r = rows.trailing_zeros();
                     rows &= rows - 1;
                     let k = (base + r * ax.stride_v) as usize;
-                    let (i0, i1) = (
-                        (self.cells[k].start & START_MASK) as usize,
-                        (self.cells[k + 1].start & START_MASK) as usize,
-                    );
+                    let (i0, i1) = (self.cells[k].start(), self.cells[k + 1].start());
                     sink.count(|s| s.grid_cells_visited += 1);
                     for &id in &self.ids[i0..i1] {
                         let (word, bit) = ((id >> 6) as usize & 1, 1u64 << (id & 63));
