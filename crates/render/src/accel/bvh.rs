@@ -7,7 +7,7 @@ use arrayvec::ArrayVec;
 use glam::DVec3;
 
 use super::build::{build_node, BuildPrim, Node2};
-use super::wide::{collapse, next_down32, next_up32, Node4, WideRay};
+use super::wide::{collapse, next_down32, next_up32, Node4, WideRay, EMPTY};
 use crate::geometry::{Aabb, Ray};
 use crate::shape::{Hit, LocalSurface, MaterialId, Shape};
 
@@ -87,7 +87,7 @@ impl Bvh {
     /// any: shadow rays remember it and test it first next time.
     pub fn occluder(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<&dyn Shape> {
         let mut hit = None;
-        self.traverse::<false>(ray, t_min, t_max, |p, t_max| {
+        self.traverse(ray, t_min, t_max, |p, t_max| {
             if p.occluded(ray, t_min, t_max) {
                 hit = Some(p);
                 None
@@ -108,13 +108,11 @@ impl Bvh {
         &self.prims
     }
 
-    /// Visits the leaves whose boxes the ray meets within `(t_min, t_max)`;
+    /// Visits the leaves whose boxes the ray meets within `(t_min, t_max)`, nearest box first;
     /// `visit(prim, t_max)` returns the new `t_max` (shrinks for closest-hit) or `None` to stop.
-    /// With `ORDERED`, the children of a node are taken nearest box first, and pushed subtrees
-    /// keep their entry distance and are skipped once a closer hit is known (closest hit);
-    /// without, in lane order (any hit: shadow rays stop at the first blocker anyway).
+    /// Pushed subtrees keep their entry distance and are skipped once a closer hit is known.
     #[inline]
-    fn traverse<'a, const ORDERED: bool>(
+    fn traverse<'a>(
         &'a self,
         ray: &Ray,
         t_min: f64,
@@ -130,31 +128,26 @@ impl Bvh {
         // per ray, which cost as much as a node test).
         let mut stack: ArrayVec<(u32, f32), STACK> = ArrayVec::new();
         stack.push((0, f32::NEG_INFINITY));
-        let mut tmax32 = f32_up(t_max);
         while let Some((node, t_enter)) = stack.pop() {
-            if ORDERED && t_enter > tmax32 {
+            let tmax32 = f32_up(t_max);
+            if t_enter > tmax32 {
                 continue;
             }
             let nd = &self.nodes[node as usize];
-            let (mut mask, t) = q.test(nd, tmin32, tmax32);
-            if mask == 0 {
-                continue;
-            }
-            // The hit lanes, nearest first when ordered (at most four:
-            // insertion sort).
+            let t = q.test(nd, tmin32, tmax32);
+            // Hit lanes, sorted by entry distance (at most four: insertion sort).
             let mut order = [(0usize, 0f32); 4];
             let mut n = 0;
-            while mask != 0 {
-                let l = mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                let tl = t[l];
-                let mut i = n;
-                while ORDERED && i > 0 && order[i - 1].1 > tl {
-                    order[i] = order[i - 1];
-                    i -= 1;
+            for (l, &tl) in t.iter().enumerate() {
+                if tl != f32::INFINITY && nd.child[l] != EMPTY {
+                    let mut i = n;
+                    while i > 0 && order[i - 1].1 > tl {
+                        order[i] = order[i - 1];
+                        i -= 1;
+                    }
+                    order[i] = (l, tl);
+                    n += 1;
                 }
-                order[i] = (l, tl);
-                n += 1;
             }
             // Leaves first, nearest first; interior children pushed far-to-near.
             for &(l, _) in &order[..n] {
@@ -167,13 +160,11 @@ impl Bvh {
                             None => return,
                         }
                     }
-                    tmax32 = f32_up(t_max);
                 }
             }
             for &(l, tl) in order[..n].iter().rev() {
                 if nd.count[l] == 0 && stack.try_push((nd.child[l], tl)).is_err() {
                     self.traverse_from(nd.child[l] as usize, &q, t_min, &mut t_max, &mut visit);
-                    tmax32 = f32_up(t_max);
                 }
             }
         }
@@ -189,9 +180,9 @@ impl Bvh {
         visit: &mut impl FnMut(&'a dyn Shape, f64) -> Option<f64>,
     ) {
         let nd = &self.nodes[node];
-        let (mask, _) = q.test(nd, f32_down(t_min), f32_up(*t_max));
+        let t = q.test(nd, f32_down(t_min), f32_up(*t_max));
         for l in 0..4 {
-            if mask & (1 << l) == 0 {
+            if t[l] == f32::INFINITY || nd.child[l] == EMPTY {
                 continue;
             }
             if nd.count[l] > 0 {
@@ -222,7 +213,7 @@ impl Shape for Bvh {
             ray.origin.abs().max_element() / ray.dir.abs().max_element().max(f64::MIN_POSITIVE);
         let tol_of = |t: f64| 1e-12 * (t.abs() + origin_scale);
         let mut best: Option<Hit<'a>> = None;
-        self.traverse::<true>(ray, t_min, t_max, |p, t_max| {
+        self.traverse(ray, t_min, t_max, |p, t_max| {
             if let Some(h) = p.intersect(ray, t_min, t_max) {
                 let better = match &best {
                     None => true,
@@ -247,7 +238,7 @@ impl Shape for Bvh {
 
     fn occluded(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
         let mut hit = false;
-        self.traverse::<false>(ray, t_min, t_max, |p, t_max| {
+        self.traverse(ray, t_min, t_max, |p, t_max| {
             if p.occluded(ray, t_min, t_max) {
                 hit = true;
                 None
@@ -263,7 +254,7 @@ impl Shape for Bvh {
         let mut all: Vec<Hit<'a>> = Vec::new();
         let mut depth0 = 0i32;
         let mut tmp: Vec<Hit<'a>> = Vec::new();
-        self.traverse::<false>(ray, f64::NEG_INFINITY, t_max, |p, t| {
+        self.traverse(ray, f64::NEG_INFINITY, t_max, |p, t| {
             tmp.clear();
             p.intersect_all(ray, f64::NEG_INFINITY, t, &mut tmp);
             if let Some(first) = tmp.first() {

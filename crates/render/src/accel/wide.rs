@@ -169,10 +169,9 @@ impl WideRay {
         WideRay { lo, hi, inv }
     }
 
-    /// Which of the four lanes the ray meets within `(t_min, t_max)` (bit `l` for lane `l`),
-    /// and the lanes' entry distances.
+    /// Entry distances of the four lanes into `(t_min, t_max)`, `f32::INFINITY` for a miss.
     #[inline(always)]
-    pub fn test(&self, n: &Node4, t_min: f32, t_max: f32) -> (u32, [f32; 4]) {
+    pub fn test(&self, n: &Node4, t_min: f32, t_max: f32) -> [f32; 4] {
         let mut tn = Vec4::splat(t_min);
         let mut tf = Vec4::splat(t_max);
         for k in 0..3 {
@@ -183,8 +182,7 @@ impl WideRay {
             tn = tn.max(a.min(b));
             tf = tf.min(a.max(b));
         }
-        // A void lane "enters" at +inf when t_max is infinite: excluded by the second test.
-        let hit = tn.cmple(tf + tf.abs() * EXIT_PAD) & tn.cmplt(Vec4::INFINITY);
-        (hit.bitmask(), tn.to_array())
+        let hit = tn.cmple(tf + tf.abs() * EXIT_PAD);
+        Vec4::select(hit, tn, Vec4::INFINITY).to_array()
     }
 }
