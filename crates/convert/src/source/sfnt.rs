@@ -19,8 +19,6 @@ pub(crate) struct SfntSource<'a> {
     /// from a broken one), and the reader of outlines ttf-parser cannot read (ttf-parser 0.25
     /// reads no CFF2 charstring of a font without an item variation store).
     second: std::cell::OnceCell<Option<skrifa::ScalerFont>>,
-    /// Whether the outlines are CFF2 (the only ones skrifa draws in ttf-parser's place).
-    cff2: bool,
     /// The axis values applied to `face`, user space, for the second reader.
     location: Vec<(skrifa::raw::types::Tag, f32)>,
     face: Face<'a>,
@@ -58,6 +56,8 @@ fn post_names<'a>(face: &Face<'a>) -> Option<Vec<Option<&'a str>>> {
 }
 
 const FORMAT: &str = "SFNT";
+/// The format name of CFF2 fonts (the only ones skrifa draws in ttf-parser's place).
+const CFF2: &str = "OpenType CFF2";
 
 fn malformed(detail: impl Into<String>) -> Error {
     Error::Malformed {
@@ -109,7 +109,7 @@ impl<'a> SfntSource<'a> {
         } else if tables.cff.is_some() {
             "OpenType CFF"
         } else if tables.cff2.is_some() {
-            "OpenType CFF2"
+            CFF2
         } else {
             return Err(malformed(
                 "no outline table (glyf, CFF or CFF2): bitmap-only and SVG-only fonts cannot be converted",
@@ -127,13 +127,11 @@ impl<'a> SfntSource<'a> {
             "none in the font"
         };
         let mut style = name_string(&face, 17).or_else(|| name_string(&face, 2));
-        let mut location = Vec::new();
         let mut axis_values = Vec::new();
         if let Some(which) = instance {
             let (coords, name) = named_instance(&face, raw.as_ref(), which)?;
             for (tag, value) in coords {
                 face.set_variation(tag, value);
-                location.push(format!("{tag}={value}"));
                 axis_values.push((skrifa::raw::types::Tag::new(&tag.to_bytes()), value));
             }
             style = Some(name);
@@ -163,7 +161,6 @@ impl<'a> SfntSource<'a> {
                 )));
             }
             face.set_variation(tag, v.value);
-            location.push(format!("{}={}", v.axis, v.value));
             axis_values.push((skrifa::raw::types::Tag::new(&tag.to_bytes()), v.value));
         }
         let info = SourceInfo {
@@ -176,7 +173,13 @@ impl<'a> SfntSource<'a> {
             descender: Some(f64::from(face.descender())),
             line_gap: Some(f64::from(face.line_gap())),
             names_from,
-            instance: (!location.is_empty()).then(|| location.join(" ")),
+            instance: (!axis_values.is_empty()).then(|| {
+                let location: Vec<String> = axis_values
+                    .iter()
+                    .map(|(tag, value)| format!("{tag}={value}"))
+                    .collect();
+                location.join(" ")
+            }),
         };
         let post_names = post_names(&face);
         Ok(SfntSource {
@@ -185,7 +188,6 @@ impl<'a> SfntSource<'a> {
             index,
             second: std::cell::OnceCell::new(),
             location: axis_values,
-            cff2: format == "OpenType CFF2",
             face,
             raw,
             info,
@@ -232,7 +234,8 @@ fn named_instance(
     )))
 }
 
-/// Adapts ttf-parser's callbacks (f32, exact font-unit values) to the collector (f64).
+/// Adapts ttf-parser's (and skrifa's) callbacks (f32, exact font-unit values) to the collector
+/// (f64).
 struct Adapter<'c>(&'c mut OutlineCollector);
 
 impl OutlineBuilder for Adapter<'_> {
@@ -347,31 +350,22 @@ impl Source for SfntSource<'_> {
     }
 }
 
-/// Feeds skrifa's path commands (f32 font units, as ttf-parser's) to the collector.
-struct SkrifaAdapter<'c>(&'c mut OutlineCollector);
-
-impl skrifa::PathSink for SkrifaAdapter<'_> {
+/// skrifa's path commands are the same f32 font-unit callbacks as ttf-parser's.
+impl skrifa::PathSink for Adapter<'_> {
     fn move_to(&mut self, x: f32, y: f32) {
-        self.0.move_to(x.into(), y.into());
+        OutlineBuilder::move_to(self, x, y);
     }
     fn line_to(&mut self, x: f32, y: f32) {
-        self.0.line_to(x.into(), y.into());
+        OutlineBuilder::line_to(self, x, y);
     }
     fn quad_to(&mut self, cx: f32, cy: f32, x: f32, y: f32) {
-        self.0.quad_to(cx.into(), cy.into(), x.into(), y.into());
+        OutlineBuilder::quad_to(self, cx, cy, x, y);
     }
     fn curve_to(&mut self, c1x: f32, c1y: f32, c2x: f32, c2y: f32, x: f32, y: f32) {
-        self.0.curve_to(
-            c1x.into(),
-            c1y.into(),
-            c2x.into(),
-            c2y.into(),
-            x.into(),
-            y.into(),
-        );
+        OutlineBuilder::curve_to(self, c1x, c1y, c2x, c2y, x, y);
     }
     fn close(&mut self) {
-        self.0.close();
+        OutlineBuilder::close(self);
     }
 }
 
@@ -402,11 +396,13 @@ impl SfntSource<'_> {
             // ttf-parser's one known gap is CFF2 without an item variation store; elsewhere
             // an outline only skrifa reads is damaged data (skrifa draws garbage glyf bytes
             // leniently), so it is skipped with the reason.
-            Ok(_) if count.0 > 0 && !self.cff2 => Err("ttf-parser cannot read this outline".into()),
+            Ok(_) if count.0 > 0 && self.info.format != CFF2 => {
+                Err("ttf-parser cannot read this outline".into())
+            }
             Ok(_) if count.0 > 0 => {
                 sink.clear();
                 outline
-                    .draw(skrifa::DrawMemory::Scratch, &mut SkrifaAdapter(sink))
+                    .draw(skrifa::DrawMemory::Scratch, &mut Adapter(sink))
                     .map(|_| ())
                     .map_err(|e| format!("the outline data is malformed ({e})"))
             }
@@ -415,7 +411,7 @@ impl SfntSource<'_> {
     }
 }
 
-/// Counts drawing commands./// Counts drawing commands.
+/// Counts drawing commands.
 struct Count(usize);
 
 impl skrifa::PathSink for Count {
