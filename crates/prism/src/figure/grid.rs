@@ -108,8 +108,8 @@ pub(crate) struct Grid {
     hi: Point,
     /// Cell size, em.
     cell: Vec2,
-    /// Cells per em.
-    inv_cell: Vec2,
+    /// Sub-cells per em (`SUB` per cell, a power of two: exact).
+    inv_sub_cell: Vec2,
     nx: u32,
     ny: u32,
     /// `nx * ny + 1` entries (the last one only closes the id list).
@@ -120,7 +120,8 @@ pub(crate) struct Grid {
     pub(crate) eta: f64,
     /// The walk's view of the grid for x-dominant (`[0]`) and y-dominant (`[1]`) lines.
     axes: [Axis; 2],
-    /// Per column of each view, a bit per row whose cell holds pieces (rows <= 64).
+    /// Per column of each view, a bit per row whose cell holds pieces (rows <= 64); empty for
+    /// the winding grid, which is never walked.
     occupied: [Vec<u64>; 2],
 }
 
@@ -340,9 +341,11 @@ impl Grid {
                 stride_v: 1,
             },
         ];
-        let mut occupied = [vec![0u64; nx], vec![0u64; ny]];
-        for iy in 0..ny {
-            for ix in 0..nx {
+        // Only the walks read the occupancy masks; the winding grid has none.
+        let (mx, my) = if samples { (0, 0) } else { (nx, ny) };
+        let mut occupied = [vec![0u64; mx], vec![0u64; my]];
+        for iy in 0..my {
+            for ix in 0..mx {
                 let k = iy * nx + ix;
                 if cells[k + 1].start() > cells[k].start() {
                     occupied[0][ix] |= 1 << iy;
@@ -356,7 +359,7 @@ impl Grid {
             lo,
             hi,
             cell,
-            inv_cell,
+            inv_sub_cell: inv_cell * SUB as f64,
             nx: nx as u32,
             ny: ny as u32,
             cells,
@@ -398,10 +401,8 @@ impl Grid {
         }
         // Sub-cell coordinates (times SUB, a power of two: the cell index is the same as
         // without the sub-cells).
-        let jx =
-            (((p.x - self.lo.x) * (self.inv_cell.x * SUB as f64)) as u32).min(self.nx * SUB - 1);
-        let jy =
-            (((p.y - self.lo.y) * (self.inv_cell.y * SUB as f64)) as u32).min(self.ny * SUB - 1);
+        let jx = (((p.x - self.lo.x) * self.inv_sub_cell.x) as u32).min(self.nx * SUB - 1);
+        let jy = (((p.y - self.lo.y) * self.inv_sub_cell.y) as u32).min(self.ny * SUB - 1);
         let (ix, iy) = (jx / SUB, jy / SUB);
         let k = (iy * self.nx + ix) as usize;
         let cell = self.cells[k];
