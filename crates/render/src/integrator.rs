@@ -4,6 +4,7 @@
 use glam::DVec3;
 
 use crate::geometry::{robust, Ray};
+use crate::light::Light;
 use crate::material::{Coefficients, Rgb};
 use crate::shape::Shape;
 use crate::world::World;
@@ -20,6 +21,10 @@ pub struct TraceOptions {
     pub shadows: bool,
     /// Factor of the ambient term (ambient light × colour × diffuse × this).
     pub ambient_factor: f64,
+    /// Area lights of 8 or more samples are probed with 4 shadow rays spread over the light
+    /// first. When none reaches the point, the light is taken as blocked; when all do, as
+    /// unblocked (every sample is still shaded, none traced). Penumbrae get every shadow ray.
+    pub adaptive_area_lights: bool,
 }
 
 impl Default for TraceOptions {
@@ -29,6 +34,7 @@ impl Default for TraceOptions {
             min_weight: 0.01,
             shadows: true,
             ambient_factor: RTRACE_AMBIENT_FACTOR,
+            adaptive_area_lights: true,
         }
     }
 }
@@ -260,59 +266,56 @@ impl<'w> Integrator<'w> {
         }
 
         let mut color = world.ambient * k.diffuse * self.opts.ambient_factor;
-        let has_spec = k.specular.max_element() > 0.0;
+        let at = ShadePoint {
+            p: s.p,
+            p_err: s.p_err,
+            ng,
+            ns,
+            view,
+            k,
+            has_spec: k.specular.max_element() > 0.0,
+            depth,
+            seed,
+        };
         for (li, light) in world.lights.iter().enumerate() {
             let n = light.sample_count();
-            let mut sum = Rgb::ZERO;
-            for i in 0..n {
-                let h =
-                    hash64(seed ^ hash64(((depth as u64) << 48) ^ ((li as u64) << 32) ^ i as u64));
-                let lp = light.sample_point(i, unit_f64(h), unit_f64(hash64(h)));
-                let to_light = lp - s.p;
-                let dist = to_light.length();
-                if dist <= 0.0 {
-                    continue;
-                }
-                let l = to_light / dist;
-                let ndl = ns.dot(l);
-                // A light behind the geometric surface cannot reach it, whatever the shading
-                // normal says.
-                if ndl <= 0.0 || ng.dot(l) <= 0.0 {
-                    continue;
-                }
-                let cone = light.cone_factor(-l);
-                if cone <= 0.0 {
-                    continue;
-                }
-                if self.opts.shadows {
-                    st.stats.shadow += 1;
-                    let (sray, tmax) = robust::spawn_to(s.p, s.p_err, ng, lp);
-                    if let Some(o) = st.occluders[li] {
-                        if o.occluded(&sray, 0.0, tmax) {
-                            continue;
-                        }
-                    }
-                    match world.root.occluder(&sray, 0.0, tmax) {
-                        Some(o) => {
-                            st.occluders[li] = Some(o);
-                            continue;
-                        }
-                        None => st.occluders[li] = None,
+            if self.opts.adaptive_area_lights && n >= ADAPTIVE_MIN_SAMPLES {
+                // Probe samples spread over the light's strata first; when they agree (all
+                // reach the point, or none does), their mean stands for the whole light.
+                let probe = |k: u32| k * (n - 1) / (PROBES - 1);
+                let mut sum = Rgb::ZERO;
+                let mut lit = 0;
+                for k in 0..PROBES {
+                    if let Some(c) = self.light_sample(&at, light, li, probe(k), true, st) {
+                        sum += c;
+                        lit += 1;
                     }
                 }
-                let att = world.attenuation.factor(dist);
-                let fall = Rgb::ONE - light.attenuated * (1.0 - att);
-                let mut c = k.diffuse * ndl;
-                if has_spec {
-                    let r = reflect(-l, ns);
-                    let rv = r.dot(view);
-                    if rv > 0.0 {
-                        c += k.specular * rv.powf(k.exponent);
+                if lit == 0 {
+                    continue;
+                }
+                // All probes lit: every sample is shaded, none is traced.
+                let trace = lit < PROBES;
+                let mut next_probe = 0;
+                for i in 0..n {
+                    if next_probe < PROBES && i == probe(next_probe) {
+                        next_probe += 1;
+                        continue;
+                    }
+                    if let Some(c) = self.light_sample(&at, light, li, i, trace, st) {
+                        sum += c;
                     }
                 }
-                sum += light.color * fall * cone * c;
+                color += sum / n as f64;
+            } else {
+                let mut sum = Rgb::ZERO;
+                for i in 0..n {
+                    if let Some(c) = self.light_sample(&at, light, li, i, true, st) {
+                        sum += c;
+                    }
+                }
+                color += sum / n as f64;
             }
-            color += sum / n as f64;
         }
 
         if depth + 1 >= self.opts.max_depth {
@@ -351,7 +354,95 @@ impl<'w> Integrator<'w> {
         }
         color
     }
+    /// The light that sample `i` of light `li` brings to a surface point: `None` when the
+    /// light is behind the surface, outside its cone, or (with `shadow`, when shadows are on)
+    /// blocked.
+    #[inline]
+    fn light_sample(
+        &self,
+        at: &ShadePoint,
+        light: &Light,
+        li: usize,
+        i: u32,
+        shadow: bool,
+        st: &mut TraceState<'w>,
+    ) -> Option<Rgb> {
+        let world = self.world;
+        let lp = if light.is_jittered() {
+            let h = hash64(
+                at.seed ^ hash64(((at.depth as u64) << 48) ^ ((li as u64) << 32) ^ i as u64),
+            );
+            light.sample_point(i, unit_f64(h), unit_f64(hash64(h)))
+        } else {
+            light.position
+        };
+        let to_light = lp - at.p;
+        let dist = to_light.length();
+        if dist <= 0.0 {
+            return None;
+        }
+        let l = to_light / dist;
+        let ndl = at.ns.dot(l);
+        // A light behind the geometric surface cannot reach it, whatever the shading normal
+        // says.
+        if ndl <= 0.0 || at.ng.dot(l) <= 0.0 {
+            return None;
+        }
+        let cone = light.cone_factor(-l);
+        if cone <= 0.0 {
+            return None;
+        }
+        if shadow && self.opts.shadows {
+            st.stats.shadow += 1;
+            let (sray, tmax) = robust::spawn_to(at.p, at.p_err, at.ng, lp);
+            if let Some(o) = st.occluders[li] {
+                if o.occluded(&sray, 0.0, tmax) {
+                    return None;
+                }
+            }
+            match world.root.occluder(&sray, 0.0, tmax) {
+                Some(o) => {
+                    st.occluders[li] = Some(o);
+                    return None;
+                }
+                None => st.occluders[li] = None,
+            }
+        }
+        let att = world.attenuation.factor(dist);
+        let fall = Rgb::ONE - light.attenuated * (1.0 - att);
+        let k = at.k;
+        let mut c = k.diffuse * ndl;
+        if at.has_spec {
+            let r = reflect(-l, at.ns);
+            let rv = r.dot(at.view);
+            if rv > 0.0 {
+                c += k.specular * rv.powf(k.exponent);
+            }
+        }
+        Some(light.color * fall * cone * c)
+    }
 }
+
+/// A surface point being shaded, with what every light sample needs.
+struct ShadePoint<'k> {
+    p: DVec3,
+    p_err: DVec3,
+    /// Geometric and shading normals, facing the viewer.
+    ng: DVec3,
+    ns: DVec3,
+    /// Unit vector toward the viewer.
+    view: DVec3,
+    k: &'k Coefficients,
+    has_spec: bool,
+    depth: u32,
+    seed: u64,
+}
+
+/// Lights with at least this many samples are sampled adaptively (when enabled).
+const ADAPTIVE_MIN_SAMPLES: u32 = 8;
+
+/// Probe samples of an adaptively sampled light.
+const PROBES: u32 = 4;
 
 /// Mirror `d` about the plane of unit normal `n`.
 #[inline]

@@ -78,6 +78,16 @@ impl Light {
         }
     }
 
+    /// Whether sample points depend on jitter values (area lights); a point or spot light's
+    /// samples do not, so their jitter need not be computed.
+    #[inline]
+    pub fn is_jittered(&self) -> bool {
+        matches!(
+            self.kind,
+            LightKind::Sphere { .. } | LightKind::Planar { .. }
+        )
+    }
+
     /// The `i`-th sample point of the light for jitter values `(ju, jv)` in [0, 1)²
     /// (stratified: sample `i` keeps to its own cell).
     pub fn sample_point(&self, i: u32, ju: f64, jv: f64) -> DVec3 {
@@ -89,7 +99,8 @@ impl Light {
                 let z = 1.0 - 2.0 * ((i as f64 + ju) / n);
                 let phi = std::f64::consts::TAU * (i as f64 * 0.618_033_988_749_895 + jv).fract();
                 let r = (1.0 - z * z).max(0.0).sqrt();
-                self.position + DVec3::new(r * phi.cos(), r * phi.sin(), z) * radius
+                let (sin, cos) = phi.sin_cos();
+                self.position + DVec3::new(r * cos, r * sin, z) * radius
             }
             LightKind::Planar { u, v, n_u, n_v } => {
                 let (nu, nv) = (n_u.max(1), n_v.max(1));

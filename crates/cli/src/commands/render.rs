@@ -55,6 +55,11 @@ pub struct CommonArgs {
     /// Do not trace shadow rays.
     #[arg(long)]
     pub no_shadows: bool,
+
+    /// Trace every sample of area lights (default: 4 probe samples first; when they agree, fully
+    /// lit or fully shadowed, the rest are skipped)
+    #[arg(long)]
+    pub all_light_samples: bool,
     /// No progress bar and no closing statistics line.
     #[arg(short, long)]
     pub quiet: bool,
@@ -139,6 +144,7 @@ pub(crate) fn trace_and_save(
     opts.threads = c.threads;
     opts.trace.max_depth = c.max_depth.max(1);
     opts.trace.shadows = !c.no_shadows;
+    opts.trace.adaptive_area_lights = !c.all_light_samples;
     let bar = if c.quiet || !std::io::stderr().is_terminal() {
         ProgressBar::hidden()
     } else {

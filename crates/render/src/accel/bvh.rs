@@ -8,8 +8,9 @@ use glam::DVec3;
 
 use super::build::{build_node, BuildPrim, Node2};
 use super::wide::{collapse, next_down32, next_up32, Node4, WideRay, EMPTY};
+use super::{union_crossings, Nearest};
 use crate::geometry::{Aabb, Ray};
-use crate::shape::{Hit, LocalSurface, MaterialId, Shape};
+use crate::shape::{Hit, LocalSurface, MaterialId, Occlusion, Shape};
 
 /// Traversal stack depth; deeper trees (degenerate input) recurse instead.
 const STACK: usize = 64;
@@ -83,19 +84,14 @@ impl Bvh {
         }
     }
 
-    /// The primitive (a direct member of this BVH) that blocks the ray in `(t_min, t_max)`, if
-    /// any: shadow rays remember it and test it first next time.
+    /// The leaf that blocks the ray in `(t_min, t_max)`, if any: shadow rays remember it and
+    /// test it first next time.
     pub fn occluder(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<&dyn Shape> {
-        let mut hit = None;
-        self.traverse(ray, t_min, t_max, |p, t_max| {
-            if p.occluded(ray, t_min, t_max) {
-                hit = Some(p);
-                None
-            } else {
-                Some(t_max)
-            }
-        });
-        hit
+        match Shape::occluder(self, ray, t_min, t_max) {
+            Occlusion::Clear => None,
+            Occlusion::Blocked => Some(self),
+            Occlusion::By(leaf) => Some(leaf),
+        }
     }
 
     /// Number of (4-wide) nodes (for statistics).
@@ -205,35 +201,14 @@ impl Shape for Bvh {
     }
 
     fn intersect<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit<'a>> {
-        // Coincident surfaces (a glass box resting on the ground, embossed letters flush with
-        // a face) give hits whose t differ by rounding only. Among those, an entering hit wins
-        // over a leaving one, deterministically: a ray leaving glass where it touches the
-        // ground sees the ground, whatever the rounding and the traversal order.
-        let origin_scale =
-            ray.origin.abs().max_element() / ray.dir.abs().max_element().max(f64::MIN_POSITIVE);
-        let tol_of = |t: f64| 1e-12 * (t.abs() + origin_scale);
-        let mut best: Option<Hit<'a>> = None;
+        let mut near = Nearest::new(ray);
         self.traverse(ray, t_min, t_max, |p, t_max| {
             if let Some(h) = p.intersect(ray, t_min, t_max) {
-                let better = match &best {
-                    None => true,
-                    Some(b) => {
-                        let tol = tol_of(b.t);
-                        h.t < b.t - tol
-                            || (h.t <= b.t + tol && h.entering && !b.entering)
-                            || (h.t < b.t && (h.entering == b.entering))
-                    }
-                };
-                if better {
-                    best = Some(h);
-                }
+                near.offer(h);
             }
-            let b = best
-                .as_ref()
-                .map_or(t_max, |b| (b.t + tol_of(b.t)).min(t_max));
-            Some(b)
+            Some(near.limit(t_max))
         });
-        best
+        near.into_hit()
     }
 
     fn occluded(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
@@ -244,6 +219,24 @@ impl Shape for Bvh {
                 None
             } else {
                 Some(t_max)
+            }
+        });
+        hit
+    }
+
+    fn occluder<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Occlusion<'a> {
+        let mut hit = Occlusion::Clear;
+        self.traverse(ray, t_min, t_max, |p, t_max| {
+            match p.occluder(ray, t_min, t_max) {
+                Occlusion::Clear => Some(t_max),
+                Occlusion::Blocked => {
+                    hit = Occlusion::By(p);
+                    None
+                }
+                by => {
+                    hit = by;
+                    None
+                }
             }
         });
         hit
@@ -265,16 +258,7 @@ impl Shape for Bvh {
             all.extend_from_slice(&tmp);
             Some(t)
         });
-        all.sort_by(|a, b| a.t.total_cmp(&b.t));
-        let mut depth = depth0;
-        for h in all {
-            let before = depth > 0;
-            depth += if h.entering { 1 } else { -1 };
-            let after = depth > 0;
-            if before != after && h.t > t_min {
-                out.push(h);
-            }
-        }
+        union_crossings(all, depth0, t_min, out);
     }
 
     fn contains(&self, p: DVec3) -> bool {

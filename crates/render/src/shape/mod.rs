@@ -131,6 +131,17 @@ impl<'a> Hit<'a> {
     }
 }
 
+/// The answer of [`Shape::occluder`].
+#[derive(Clone, Copy)]
+pub enum Occlusion<'a> {
+    /// Nothing blocks the ray.
+    Clear,
+    /// The shape itself blocks it.
+    Blocked,
+    /// This member of an aggregate blocks it.
+    By(&'a dyn Shape),
+}
+
 /// Surface details in the leaf's own space.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LocalSurface {
@@ -170,6 +181,16 @@ pub trait Shape: Send + Sync {
     /// Whether any hit lies in `(t_min, t_max)` (shadow rays). May stop at the first found.
     fn occluded(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
         self.intersect(ray, t_min, t_max).is_some()
+    }
+
+    /// [`Shape::occluded`], naming the blocking leaf when this is an aggregate (shadow rays
+    /// remember it and test it first next time).
+    fn occluder<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Occlusion<'a> {
+        if self.occluded(ray, t_min, t_max) {
+            Occlusion::Blocked
+        } else {
+            Occlusion::Clear
+        }
     }
 
     /// Appends every crossing with `t` in `(t_min, t_max)`, in increasing `t` (CSG). For a
