@@ -15,7 +15,7 @@ use arrayvec::ArrayVec;
 use kurbo::{CubicBez, ParamCurve, Point, Vec2};
 
 use super::piece::Piece;
-use super::query::{piece_crossings, piece_step, Crossing, CrossingSink, Line, Shrink};
+use super::query::{piece_crossings, piece_step, Crossing, CrossingSink, Line, Reach, Shrink};
 use super::PreparedFigure;
 use crate::stats::Sink;
 
@@ -142,6 +142,32 @@ struct Axis {
     stride_v: u32,
 }
 
+/// A cell under construction (see `Grid::build_with`).
+struct PendingCell {
+    start: u32,
+    which: u32,
+    certified: bool,
+    has_pieces: bool,
+    winding: i32,
+    sub_windings: [i32; (SUB * SUB) as usize],
+    /// Bit `j`: sub-cell `j` has no piece within the padding (its winding is wanted).
+    free_subs: u16,
+}
+
+/// A point whose winding a cell under construction needs.
+pub(super) struct WindingQuery {
+    pub at: Point,
+    /// Queries of one row share `y` exactly, and are made in increasing `x`.
+    pub row: u32,
+    /// Index of the cell.
+    pub cell: u32,
+    /// [`SAMPLE_SLOT`] or the sub-cell index.
+    pub slot: u8,
+}
+
+/// [`WindingQuery::slot`] of a cell's sample point.
+const SAMPLE_SLOT: u8 = u8::MAX;
+
 /// Minimum of two numbers that are never NaN here.
 #[inline(always)]
 fn fmin(a: f64, b: f64) -> f64 {
@@ -238,41 +264,108 @@ impl Grid {
         // Cells are filled inflated: a query point may sit (by rounding, or by up to eta outside
         // the box) just beyond its cell, and the ray-line check looks eta around it.
         let pad = 4.0 * eta;
-        let mut cells = Vec::with_capacity(nx * ny + 1);
-        let mut ids = Vec::new();
-        for iy in 0..ny {
-            for ix in 0..nx {
-                let c_lo = Point::new(
+        // Per cell: where its ids start, which sample offset is certified, its sample's and its
+        // piece-free sub-cells' windings (filled below, one horizontal line query per distinct
+        // y instead of one query per point).
+        let cell_box = |ix: usize, iy: usize| {
+            (
+                Point::new(
                     lo.x + cell.x * ix as f64 - pad,
                     lo.y + cell.y * iy as f64 - pad,
-                );
-                let c_hi = Point::new(
+                ),
+                Point::new(
                     lo.x + cell.x * (ix + 1) as f64 + pad,
                     lo.y + cell.y * (iy + 1) as f64 + pad,
-                );
-                let start = ids.len() as u32;
-                for (k, pc) in fig.pieces.iter().enumerate() {
-                    if touches(pc, c_lo, c_hi) {
-                        ids.push(k as u16);
+                ),
+            )
+        };
+        let shapes: Vec<PieceShape> = fig.pieces.iter().map(PieceShape::new).collect();
+        // Piece lists, piece by piece over the cells its padded box may reach (one cell more on
+        // each side than the division says: the exact test below decides), kept in piece
+        // order within each cell.
+        let mut pairs: Vec<(u32, u16)> = Vec::new();
+        let span = |x: f64, lo: f64, inv: f64, n: usize| -> usize {
+            let f = ((x - lo) * inv).floor();
+            if f.is_nan() || f < 1.0 {
+                0
+            } else {
+                ((f as usize) - 1).min(n - 1)
+            }
+        };
+        for (k, pc) in fig.pieces.iter().enumerate() {
+            let (p_lo, p_hi) = (pc.lo(), pc.hi());
+            let (ix0, iy0) = (
+                span(p_lo.x - pad, lo.x, inv_cell.x, nx),
+                span(p_lo.y - pad, lo.y, inv_cell.y, ny),
+            );
+            let (ix1, iy1) = (
+                (span(p_hi.x + pad, lo.x, inv_cell.x, nx) + 2).min(nx - 1),
+                (span(p_hi.y + pad, lo.y, inv_cell.y, ny) + 2).min(ny - 1),
+            );
+            for iy in iy0..=iy1 {
+                for ix in ix0..=ix1 {
+                    let (c_lo, c_hi) = cell_box(ix, iy);
+                    if shapes[k].touches(pc, c_lo, c_hi) {
+                        pairs.push(((iy * nx + ix) as u32, k as u16));
                     }
                 }
-                let mut winding = UNCERTIFIED;
-                let mut which = 0u32;
+            }
+        }
+        let mut starts = vec![0u32; nx * ny + 1];
+        for &(c, _) in &pairs {
+            starts[c as usize + 1] += 1;
+        }
+        for c in 0..nx * ny {
+            starts[c + 1] += starts[c];
+        }
+        let mut ids = vec![0u16; pairs.len()];
+        let mut next = starts.clone();
+        // `pairs` is in piece order: a stable placement keeps it within each cell.
+        for &(c, k) in &pairs {
+            ids[next[c as usize] as usize] = k;
+            next[c as usize] += 1;
+        }
+        drop(pairs);
+        let mut pending: Vec<PendingCell> = Vec::with_capacity(nx * ny);
+        let mut queries: Vec<WindingQuery> = Vec::new();
+        for iy in 0..ny {
+            for ix in 0..nx {
+                let index = pending.len() as u32;
+                let (start, end) = (starts[index as usize], starts[index as usize + 1]);
+                let mut p = PendingCell {
+                    start,
+                    which: 0,
+                    certified: false,
+                    has_pieces: end > start,
+                    winding: UNCERTIFIED,
+                    sub_windings: [0; (SUB * SUB) as usize],
+                    free_subs: 0,
+                };
                 let offsets = if samples { &SAMPLE_OFFSETS[..] } else { &[] };
                 for (i, &(fx, fy)) in offsets.iter().enumerate() {
                     let s = Point::new(
                         lo.x + cell.x * (ix as f64 + fx),
                         lo.y + cell.y * (iy as f64 + fy),
                     );
-                    if fig.pieces.iter().all(|pc| far_from(pc, s, 16.0 * eta)) {
-                        winding = fig.winding_2d(s);
-                        which = i as u32;
+                    if fig
+                        .pieces
+                        .iter()
+                        .zip(&shapes)
+                        .all(|(pc, sh)| far_from_boxed(pc, &sh.ctrl, s, 16.0 * eta))
+                    {
+                        p.which = i as u32;
+                        p.certified = true;
+                        queries.push(WindingQuery {
+                            at: s,
+                            row: (ny * SUB as usize + iy * SAMPLE_OFFSETS.len() + i) as u32,
+                            cell: index,
+                            slot: SAMPLE_SLOT,
+                        });
                         break;
                     }
                 }
-                let mut sub = 0u32;
-                if samples && ids.len() > start as usize {
-                    let cell_ids = &ids[start as usize..];
+                if samples && p.has_pieces {
+                    let cell_ids = &ids[start as usize..end as usize];
                     let sub_cell = cell / SUB as f64;
                     for j in 0..SUB * SUB {
                         let (sx, sy) = (j % SUB, j / SUB);
@@ -282,32 +375,64 @@ impl Grid {
                         );
                         let s_hi = s_lo + sub_cell;
                         let (p_lo, p_hi) = (s_lo - Vec2::new(pad, pad), s_hi + Vec2::new(pad, pad));
-                        if cell_ids
-                            .iter()
-                            .any(|&k| touches(&fig.pieces[k as usize], p_lo, p_hi))
-                        {
+                        if cell_ids.iter().any(|&k| {
+                            shapes[k as usize].touches(&fig.pieces[k as usize], p_lo, p_hi)
+                        }) {
                             continue;
                         }
                         // No piece within the padding: the winding is constant over the
                         // (padded) sub-cell, and far from rounding of the outline.
-                        let code = match fig.winding_2d(s_lo.midpoint(s_hi)) {
-                            0 => SUB_ZERO,
-                            1 => SUB_ONE,
-                            _ => SUB_PIECES,
-                        };
-                        sub |= code << (2 * j);
+                        p.free_subs |= 1 << j;
+                        queries.push(WindingQuery {
+                            at: s_lo.midpoint(s_hi),
+                            row: iy as u32 * SUB + sy,
+                            cell: index,
+                            slot: j as u8,
+                        });
                     }
-                } else if samples && (winding == 0 || winding == 1) {
+                }
+                pending.push(p);
+            }
+        }
+        fig.answer_windings(
+            &queries,
+            (ny * (SUB as usize + SAMPLE_OFFSETS.len())) as u32,
+            |q, w| {
+                let p = &mut pending[q.cell as usize];
+                if q.slot == SAMPLE_SLOT {
+                    p.winding = w;
+                } else {
+                    p.sub_windings[q.slot as usize] = w;
+                }
+            },
+        );
+        let mut cells: Vec<Cell> = pending
+            .iter()
+            .map(|p| {
+                let mut sub = 0u32;
+                if samples && p.has_pieces {
+                    for j in 0..SUB * SUB {
+                        if p.free_subs & (1 << j) != 0 {
+                            let code = match p.sub_windings[j as usize] {
+                                0 => SUB_ZERO,
+                                1 => SUB_ONE,
+                                _ => SUB_PIECES,
+                            };
+                            sub |= code << (2 * j);
+                        }
+                    }
+                } else if samples && p.certified && (p.winding == 0 || p.winding == 1) {
                     // No piece within the padding of the cell: its sample's winding holds
                     // throughout (as `winding` answers for an empty cell), now without a call.
-                    let code = if winding == 0 { SUB_ZERO } else { SUB_ONE };
+                    let code = if p.winding == 0 { SUB_ZERO } else { SUB_ONE };
                     for j in 0..SUB * SUB {
                         sub |= code << (2 * j);
                     }
                 }
-                cells.push(Cell::new(start, which, winding, sub));
-            }
-        }
+                Cell::new(p.start, p.which, p.winding, sub)
+            })
+            .collect();
+        cells.reserve_exact(1);
         if ids.len() > START_MASK as usize {
             return None;
         }
@@ -634,6 +759,123 @@ impl Grid {
     }
 }
 
+impl PreparedFigure {
+    /// Windings at points that lie away from the outline, by one horizontal line query per
+    /// row of queries (the crossings sorted along it, the windings by prefix sums) instead of
+    /// one query per point; `rows` bounds the row numbers.
+    fn answer_windings(
+        &self,
+        queries: &[WindingQuery],
+        rows: u32,
+        mut answer: impl FnMut(&WindingQuery, i32),
+    ) {
+        // Group by row (counting sort: stable, so x stays increasing within a row).
+        let mut starts = vec![0usize; rows as usize + 1];
+        for q in queries {
+            starts[q.row as usize + 1] += 1;
+        }
+        for r in 0..rows as usize {
+            starts[r + 1] += starts[r];
+        }
+        let mut order = vec![0u32; queries.len()];
+        let mut next = starts.clone();
+        for (i, q) in queries.iter().enumerate() {
+            order[next[q.row as usize]] = i as u32;
+            next[q.row as usize] += 1;
+        }
+        let b = self.bounds;
+        // The line starts and ends outside the figure's box: winding 0 at its start.
+        let x0 = b.x0 - (b.x1 - b.x0) - 1.0;
+        let x1 = b.x1 + (b.x1 - b.x0) + 1.0;
+        let mut xs: Vec<Crossing> = Vec::new();
+        for r in 0..rows as usize {
+            let row = &order[starts[r]..starts[r + 1]];
+            let Some(&first) = row.first() else {
+                continue;
+            };
+            let y = queries[first as usize].at.y;
+            xs.clear();
+            let mut w = 0;
+            if y >= b.y0 && y <= b.y1 {
+                let mut line = Line {
+                    o: Point::new(x0, y),
+                    e: Vec2::new(1.0, 0.0),
+                    g_a: 0.0,
+                    g_b: x1 - x0,
+                    shrink: Shrink::Off,
+                };
+                if !matches!(self.reach(&line), Reach::Miss) {
+                    w = self.line_query::<true, _, _>(&mut line, &mut xs, &mut ());
+                    xs.sort_unstable_by(|a, b| a.g.total_cmp(&b.g));
+                }
+            }
+            let mut k = 0;
+            for &i in row {
+                let q = &queries[i as usize];
+                debug_assert!(q.at.y == y);
+                let g = q.at.x - x0;
+                while k < xs.len() && xs[k].g < g {
+                    w += xs[k].sign;
+                    k += 1;
+                }
+                answer(q, w);
+            }
+        }
+    }
+}
+
+/// Depth to which a cubic piece is subdivided once per build, for [`PieceShape::touches`].
+const PRE_DEPTH: u32 = 3;
+
+/// A piece with its cubic subdivided once to [`PRE_DEPTH`], so that the many box tests of a
+/// build do not redo the top of the subdivision for every cell. The sub-curves are the very
+/// ones `cubic_touches` would compute (same `subdivide` calls), so the answers are identical.
+struct PieceShape {
+    subs: Vec<CubicBez>,
+    /// [`ctrl_box`] of the piece.
+    ctrl: [f64; 4],
+}
+
+impl PieceShape {
+    fn new(pc: &Piece) -> Self {
+        let mut subs = Vec::new();
+        if pc.cubic {
+            subs.push(CubicBez::new(pc.p[0], pc.p[1], pc.p[2], pc.p[3]));
+            for _ in 0..PRE_DEPTH {
+                subs = subs
+                    .iter()
+                    .flat_map(|c| {
+                        let (a, b) = c.subdivide();
+                        [a, b]
+                    })
+                    .collect();
+            }
+        }
+        PieceShape {
+            subs,
+            ctrl: ctrl_box(pc),
+        }
+    }
+
+    /// [`touches`], with the cubic's first levels of subdivision already done: a cubic whose
+    /// control box is inside the cell at a shallow level has every deeper sub-box inside too,
+    /// and one missing it has every deeper one missing, so starting the recursion at
+    /// `PRE_DEPTH` decides the same.
+    #[inline]
+    fn touches(&self, pc: &Piece, c_lo: Point, c_hi: Point) -> bool {
+        if !pc.cubic {
+            return touches(pc, c_lo, c_hi);
+        }
+        let (lo, hi) = (pc.lo(), pc.hi());
+        if lo.x > c_hi.x || hi.x < c_lo.x || lo.y > c_hi.y || hi.y < c_lo.y {
+            return false;
+        }
+        self.subs
+            .iter()
+            .any(|&c| cubic_touches(c, c_lo, c_hi, PRE_DEPTH))
+    }
+}
+
 /// Whether a piece may pass through the (inflated) cell box: box overlap, and for a line also
 /// the cell's corners not all strictly on one side of it.
 fn touches(pc: &Piece, c_lo: Point, c_hi: Point) -> bool {
@@ -683,7 +925,36 @@ fn cubic_touches(c: CubicBez, c_lo: Point, c_hi: Point, depth: u32) -> bool {
 
 /// Whether the piece stays farther than `margin` from `p` (a certified bound by subdivision of
 /// the control polygon's box; false when undecided).
+#[cfg(test)]
 fn far_from(pc: &Piece, p: Point, margin: f64) -> bool {
+    far_from_boxed(pc, &ctrl_box(pc), p, margin)
+}
+
+/// The box of a piece's control points (its end points for a line).
+fn ctrl_box(pc: &Piece) -> [f64; 4] {
+    let (x0, x1) =
+        pc.p.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
+                (fmin(a, q.x), fmax(b, q.x))
+            });
+    let (y0, y1) =
+        pc.p.iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), q| {
+                (fmin(a, q.y), fmax(b, q.y))
+            });
+    [x0, y0, x1, y1]
+}
+
+/// [`far_from`] with the piece's [`ctrl_box`] given.
+#[inline]
+fn far_from_boxed(pc: &Piece, b: &[f64; 4], p: Point, margin: f64) -> bool {
+    // The first test of the subdivision below, on the control points' box, for lines too:
+    // most pieces are far from any one point, and this answers them without a call or a root.
+    let dx = fmax(fmax(b[0] - p.x, p.x - b[2]), 0.0);
+    let dy = fmax(fmax(b[1] - p.y, p.y - b[3]), 0.0);
+    if dx * dx + dy * dy > margin * margin * 1.03 {
+        return true;
+    }
     if !pc.cubic {
         let (a, b) = (pc.p[0], pc.p[3]);
         let d = b - a;
@@ -720,6 +991,10 @@ fn far_from(pc: &Piece, p: Point, margin: f64) -> bool {
     let c = CubicBez::new(pc.p[0], pc.p[1], pc.p[2], pc.p[3]);
     rec(c, p, margin, 0)
 }
+
+#[cfg(test)]
+#[path = "grid_reference.rs"]
+mod reference;
 
 #[cfg(test)]
 mod tests {
