@@ -3,6 +3,7 @@
 
 use glam::DVec3;
 
+use crate::accel::LightBuffer;
 use crate::geometry::{robust, Ray};
 use crate::light::Light;
 use crate::material::{Coefficients, Rgb};
@@ -25,6 +26,9 @@ pub struct TraceOptions {
     /// first. When none reaches the point, the light is taken as blocked; when all do, as
     /// unblocked (every sample is still shaded, none traced). Penumbrae get every shadow ray.
     pub adaptive_area_lights: bool,
+    /// Shadow rays toward point and spot lights look up a light buffer
+    /// ([`crate::accel::LightBuffer`]) instead of descending the BVH; the picture is the same.
+    pub light_buffers: bool,
 }
 
 impl Default for TraceOptions {
@@ -35,6 +39,7 @@ impl Default for TraceOptions {
             shadows: true,
             ambient_factor: RTRACE_AMBIENT_FACTOR,
             adaptive_area_lights: true,
+            light_buffers: true,
         }
     }
 }
@@ -192,7 +197,13 @@ pub struct Integrator<'w> {
     opts: TraceOptions,
     /// The surface coefficients of each material, derived once instead of at every hit.
     coefficients: Vec<Coefficients>,
+    /// Per light: a light buffer over the world's members (point and spot lights of scenes
+    /// with more than a few members).
+    light_buffers: Vec<Option<LightBuffer>>,
 }
+
+/// Scenes with at most this many members trace shadow rays through their BVH alone.
+const LIGHT_BUFFER_MIN_MEMBERS: usize = 8;
 
 /// A deterministic hash (splitmix64), so area-light jitter depends only on where a sample is,
 /// never on which thread computes it.
@@ -217,10 +228,26 @@ impl<'w> Integrator<'w> {
             .iter()
             .map(|m| m.surface.coefficients())
             .collect();
+        let members = world.root.prims();
+        let light_buffers = world
+            .lights
+            .iter()
+            .map(|l| {
+                (opts.shadows
+                    && opts.light_buffers
+                    && !l.is_jittered()
+                    && members.len() > LIGHT_BUFFER_MIN_MEMBERS)
+                    .then(|| {
+                        let bounds: Vec<_> = members.iter().map(|m| m.bounds()).collect();
+                        LightBuffer::new(l.position, &bounds)
+                    })
+            })
+            .collect();
         Integrator {
             world,
             opts,
             coefficients,
+            light_buffers,
         }
     }
 
@@ -276,6 +303,8 @@ impl<'w> Integrator<'w> {
             has_spec: k.specular.max_element() > 0.0,
             depth,
             seed,
+            // A flat leaf cannot shadow its own surface: shadow rays need not test it.
+            flat_leaf: (hit.xf.is_none() && hit.leaf.is_flat()).then_some(hit.leaf),
         };
         for (li, light) in world.lights.iter().enumerate() {
             let n = light.sample_count();
@@ -360,7 +389,7 @@ impl<'w> Integrator<'w> {
     #[inline]
     fn light_sample(
         &self,
-        at: &ShadePoint,
+        at: &ShadePoint<'_, 'w>,
         light: &Light,
         li: usize,
         i: u32,
@@ -400,7 +429,11 @@ impl<'w> Integrator<'w> {
                     return None;
                 }
             }
-            match world.root.occluder(&sray, 0.0, tmax) {
+            let blocker = match &self.light_buffers[li] {
+                Some(lb) => lb.occluder(world.root.prims(), at.flat_leaf, &sray, 0.0, tmax),
+                None => world.root.occluder(&sray, 0.0, tmax),
+            };
+            match blocker {
                 Some(o) => {
                     st.occluders[li] = Some(o);
                     return None;
@@ -424,7 +457,7 @@ impl<'w> Integrator<'w> {
 }
 
 /// A surface point being shaded, with what every light sample needs.
-struct ShadePoint<'k> {
+struct ShadePoint<'k, 'w> {
     p: DVec3,
     p_err: DVec3,
     /// Geometric and shading normals, facing the viewer.
@@ -436,6 +469,8 @@ struct ShadePoint<'k> {
     has_spec: bool,
     depth: u32,
     seed: u64,
+    /// The leaf hit, when it is flat.
+    flat_leaf: Option<&'w dyn Shape>,
 }
 
 /// Lights with at least this many samples are sampled adaptively (when enabled).

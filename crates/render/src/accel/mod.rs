@@ -1,13 +1,16 @@
-//! Acceleration structures: a BVH over any shapes ([`Bvh`]), itself a shape, so BVHs nest.
+//! Acceleration structures: a BVH over any shapes ([`Bvh`]), itself a shape, so BVHs nest;
+//! and light buffers ([`LightBuffer`]) for shadow rays toward point and spot lights.
 //!
 //! (A uniform 2D grid over the glyphs of a text block was tried instead of BVH leaves: the
 //! same glyph tests and instruction count, 20% slower in wall time; see the render README.)
 
 mod build;
 mod bvh;
+mod light_buffer;
 mod wide;
 
 pub use bvh::Bvh;
+pub use light_buffer::LightBuffer;
 
 use crate::geometry::Ray;
 use crate::shape::Hit;

@@ -210,6 +210,12 @@ pub trait Shape: Send + Sync {
     /// Bytes of memory owned by this shape (shared data counted by its owner).
     fn memory_bytes(&self) -> usize;
 
+    /// Whether this is a flat leaf (a polygon or triangle): a ray leaving its surface cannot
+    /// meet it again.
+    fn is_flat(&self) -> bool {
+        false
+    }
+
     /// Number of leaf primitives inside (1 for a leaf).
     fn leaf_count(&self) -> usize {
         1

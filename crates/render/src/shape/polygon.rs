@@ -137,6 +137,10 @@ impl Shape for Polygon {
         self.material
     }
 
+    fn is_flat(&self) -> bool {
+        true
+    }
+
     fn memory_bytes(&self) -> usize {
         std::mem::size_of::<Self>() + self.verts2.capacity() * std::mem::size_of::<DVec2>()
     }

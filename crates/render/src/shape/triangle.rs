@@ -126,6 +126,10 @@ impl Shape for Triangle {
         self.material
     }
 
+    fn is_flat(&self) -> bool {
+        true
+    }
+
     fn memory_bytes(&self) -> usize {
         std::mem::size_of::<Self>()
     }

@@ -1,0 +1,336 @@
+//! A light buffer (Haines & Greenberg 1986) for a point or spot light: a cube of direction
+//! cells around the light, each listing the scene members whose bounding box can be seen from
+//! the light through it. A shadow ray toward the light only needs the members of the cell its
+//! origin lies in: every point of the ray's segment is seen from the light in the same
+//! direction, so whatever blocks it is listed there. Most shadow rays meet an empty or short
+//! list instead of descending the BVH.
+//!
+//! Faces: `+x, −x, +y, −y, +z, −z`. On face `(a, s)` (major axis `a`, sign `s`) a direction `d`
+//! from the light with `s · d[a] ≥ |d[b]|, |d[c]|` has coordinates `u = d[b] / (s d[a])`,
+//! `v = d[c] / (s d[a])` in `[−1, 1]`. Only points with depth `z = s (p − light)[a]` at least
+//! `|p − light| / √3` can be seen on a face, so a box (at distance `near` from the light) is
+//! clipped to depths `z ≥ near / √3`; all its corners are then in front of the face, and it
+//! projects inside the rectangle of its corners' coordinates (central projection keeps convex
+//! hulls, and the extremes of `c / z` over a box are at its corners). A box holding the light
+//! is listed everywhere. Rectangles are padded by far more than the rounding of the
+//! projections.
+
+use glam::DVec3;
+
+use crate::geometry::{Aabb, Ray};
+use crate::shape::{Occlusion, Shape};
+
+/// Padding of the projected rectangles, face units.
+const PAD: f64 = 1e-9;
+
+/// Cells along a face edge per square root of the member count.
+const CELLS_PER_SQRT_MEMBER: f64 = 4.0;
+
+/// Largest number of cells along a face edge.
+const MAX_N: usize = 512;
+
+/// Direction cells around one light, listing members of an aggregate by index.
+pub struct LightBuffer {
+    position: DVec3,
+    /// Cells along each face edge.
+    n: usize,
+    /// Cell `(face, i, j)` lists `ids[start[k] .. start[k + 1]]`, `k = (face n + j) n + i`,
+    /// nearest member (by box distance from the light) first.
+    start: Vec<u32>,
+    ids: Vec<u32>,
+    /// Per member: the squared distance from the light to its box. A shadow ray's segment lies
+    /// within `|origin − light|` of the light, so members at least that far cannot block it.
+    near2: Vec<f64>,
+    /// Per member: its world box (a segment test before the member's own).
+    boxes: Vec<Aabb>,
+}
+
+/// The other two axes of a face's major axis.
+const OTHER: [(usize, usize); 3] = [(1, 2), (2, 0), (0, 1)];
+
+impl LightBuffer {
+    /// Builds the buffer of a light at `position` over members with these world boxes.
+    pub fn new(position: DVec3, bounds: &[Aabb]) -> Self {
+        let n = (((bounds.len() as f64).sqrt() * CELLS_PER_SQRT_MEMBER).ceil() as usize)
+            .clamp(8, MAX_N);
+        let cells = 6 * n * n;
+        let near2: Vec<f64> = bounds
+            .iter()
+            .map(|b| {
+                let d = (b.min - position).max(position - b.max).max(DVec3::ZERO);
+                if b.is_empty() {
+                    f64::INFINITY
+                } else {
+                    d.length_squared()
+                }
+            })
+            .collect();
+        // Members nearest the light first, so that a query can stop at the first one too far.
+        let mut order: Vec<u32> = (0..bounds.len() as u32).collect();
+        order.sort_by(|&a, &b| near2[a as usize].total_cmp(&near2[b as usize]));
+        // (cell, member) pairs in that order.
+        let mut pairs: Vec<(u32, u32)> = Vec::new();
+        let cell_of = |x: f64| -> usize {
+            let f = ((x + 1.0) * 0.5 * n as f64).floor();
+            if f.is_nan() || f < 0.0 {
+                0
+            } else {
+                (f as usize).min(n - 1)
+            }
+        };
+        for &m in &order {
+            let b = &bounds[m as usize];
+            if b.is_empty() {
+                continue;
+            }
+            let near = near2[m as usize].sqrt();
+            for face in 0..6 {
+                let (a, s) = (face / 2, if face % 2 == 0 { 1.0 } else { -1.0 });
+                let (ob, oc) = OTHER[a];
+                let (lo, hi) = (b.min - position, b.max - position);
+                // The box's depth range in front of the face.
+                let (z_lo, z_hi) = if s > 0.0 {
+                    (lo[a], hi[a])
+                } else {
+                    (-hi[a], -lo[a])
+                };
+                if z_hi <= 0.0 {
+                    continue;
+                }
+                let (i0, i1, j0, j1) = if near == 0.0 || !near.is_finite() {
+                    // The box holds the light (or is unbounded): every direction.
+                    (0, n - 1, 0, n - 1)
+                } else {
+                    // A point seen on this face has |c_b|, |c_c| <= z, so |c| <= sqrt(3) z, and
+                    // every point of the box is at least `near` from the light: only its part
+                    // with z >= near / sqrt(3) can be seen here (a little less, for rounding).
+                    let z_min = z_lo.max(near * (0.999_999 / 3f64.sqrt()));
+                    if z_min > z_hi {
+                        continue;
+                    }
+                    let (mut u0, mut u1, mut v0, mut v1) = (
+                        f64::INFINITY,
+                        f64::NEG_INFINITY,
+                        f64::INFINITY,
+                        f64::NEG_INFINITY,
+                    );
+                    for z in [z_min, z_hi] {
+                        for cb in [lo[ob], hi[ob]] {
+                            u0 = u0.min(cb / z);
+                            u1 = u1.max(cb / z);
+                        }
+                        for cc in [lo[oc], hi[oc]] {
+                            v0 = v0.min(cc / z);
+                            v1 = v1.max(cc / z);
+                        }
+                    }
+                    let pad_u = PAD * (1.0 + u0.abs().max(u1.abs()));
+                    let pad_v = PAD * (1.0 + v0.abs().max(v1.abs()));
+                    if !(u0 - pad_u <= 1.0
+                        && u1 + pad_u >= -1.0
+                        && v0 - pad_v <= 1.0
+                        && v1 + pad_v >= -1.0)
+                    {
+                        continue;
+                    }
+                    (
+                        cell_of(u0 - pad_u),
+                        cell_of(u1 + pad_u),
+                        cell_of(v0 - pad_v),
+                        cell_of(v1 + pad_v),
+                    )
+                };
+                for j in j0..=j1 {
+                    for i in i0..=i1 {
+                        pairs.push((((face * n + j) * n + i) as u32, m));
+                    }
+                }
+            }
+        }
+        let mut start = vec![0u32; cells + 1];
+        for &(c, _) in &pairs {
+            start[c as usize + 1] += 1;
+        }
+        for c in 0..cells {
+            start[c + 1] += start[c];
+        }
+        let mut ids = vec![0u32; pairs.len()];
+        let mut next = start.clone();
+        for &(c, m) in &pairs {
+            ids[next[c as usize] as usize] = m;
+            next[c as usize] += 1;
+        }
+        LightBuffer {
+            position,
+            n,
+            start,
+            ids,
+            near2,
+            boxes: bounds.to_vec(),
+        }
+    }
+
+    /// The members whose boxes can be seen from the light in the direction of `p`; `None` at
+    /// the light itself (no direction: every member may block).
+    #[inline]
+    pub fn members_toward(&self, p: DVec3) -> Option<&[u32]> {
+        let d = p - self.position;
+        let ad = d.abs();
+        let a = if ad.x >= ad.y && ad.x >= ad.z {
+            0
+        } else if ad.y >= ad.z {
+            1
+        } else {
+            2
+        };
+        let z = ad[a];
+        if !(z > 0.0 && z.is_finite()) {
+            return None;
+        }
+        let face = 2 * a + usize::from(d[a] < 0.0);
+        let (ob, oc) = OTHER[a];
+        let n = self.n;
+        let cell = |x: f64| -> usize {
+            let f = ((x / z + 1.0) * 0.5 * n as f64) as i64;
+            if f < 0 {
+                0
+            } else if f as usize >= n {
+                n - 1
+            } else {
+                f as usize
+            }
+        };
+        let k = (face * n + cell(d[oc])) * n + cell(d[ob]);
+        Some(&self.ids[self.start[k] as usize..self.start[k + 1] as usize])
+    }
+
+    /// The leaf of `members` that blocks a shadow ray from `ray.origin` toward this light
+    /// (`t` in `(t_min, t_max)`, the light at `t = 1`), like a BVH occluder query over them.
+    /// `skip`: a member known not to block the ray (the flat surface the ray leaves).
+    pub fn occluder<'a>(
+        &self,
+        members: &'a [Box<dyn Shape>],
+        skip: Option<&dyn Shape>,
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+    ) -> Option<&'a dyn Shape> {
+        match self.members_toward(ray.origin) {
+            Some(ids) => {
+                // Padded: the squared distances round.
+                let reach2 = (ray.origin - self.position).length_squared() * (1.0 + 1e-9);
+                let inv = DVec3::ONE / ray.dir;
+                let skipped = |i: u32| {
+                    skip.is_some_and(|s| std::ptr::addr_eq(s, members[i as usize].as_ref()))
+                };
+                ids.iter()
+                    .take_while(|&&i| self.near2[i as usize] < reach2)
+                    .filter(|&&i| !skipped(i))
+                    .filter(|&&i| {
+                        self.boxes[i as usize]
+                            .hit_interval(ray, inv, t_min, t_max)
+                            .is_some()
+                    })
+                    .find_map(|&i| occluding(members[i as usize].as_ref(), ray, t_min, t_max))
+            }
+            None => members
+                .iter()
+                .find_map(|m| occluding(m.as_ref(), ray, t_min, t_max)),
+        }
+    }
+}
+
+/// The leaf of `m` that blocks the ray, if any.
+#[inline]
+fn occluding<'a>(m: &'a dyn Shape, ray: &Ray, t_min: f64, t_max: f64) -> Option<&'a dyn Shape> {
+    match m.occluder(ray, t_min, t_max) {
+        Occlusion::Clear => None,
+        Occlusion::Blocked => Some(m),
+        Occlusion::By(leaf) => Some(leaf),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use proptest::prelude::*;
+
+    /// Whether the segment from `p` to `light` meets the box (a plain slab test, padded).
+    fn segment_meets(b: &Aabb, p: DVec3, light: DVec3) -> bool {
+        let d = light - p;
+        let (mut t0, mut t1) = (0.0f64, 1.0f64);
+        for k in 0..3 {
+            if d[k] == 0.0 {
+                if p[k] < b.min[k] || p[k] > b.max[k] {
+                    return false;
+                }
+                continue;
+            }
+            let (a, c) = ((b.min[k] - p[k]) / d[k], (b.max[k] - p[k]) / d[k]);
+            t0 = t0.max(a.min(c));
+            t1 = t1.min(a.max(c));
+        }
+        t0 <= t1 + 1e-12
+    }
+
+    fn vec3(r: f64) -> impl Strategy<Value = DVec3> {
+        (-r..r, -r..r, -r..r).prop_map(|(x, y, z)| DVec3::new(x, y, z))
+    }
+
+    fn boxes() -> impl Strategy<Value = Vec<Aabb>> {
+        prop::collection::vec((vec3(10.0), (0.0f64..3.0, 0.0f64..3.0, 0.0f64..0.5)), 1..60)
+            .prop_map(|v| {
+                v.into_iter()
+                    .map(|(c, (x, y, z))| Aabb::new(c, c + DVec3::new(x, y, z)))
+                    .collect()
+            })
+    }
+
+    proptest! {
+        /// Every box that the segment from a point to the light meets is listed toward the
+        /// point, nearer than the point (the query's distance cut).
+        #[test]
+        fn every_blocking_box_is_listed(
+            light in vec3(12.0),
+            bounds in boxes(),
+            points in prop::collection::vec(vec3(14.0), 1..40),
+        ) {
+            let lb = LightBuffer::new(light, &bounds);
+            for p in points {
+                let Some(ids) = lb.members_toward(p) else { continue };
+                let reach2 = (p - light).length_squared() * (1.0 + 1e-9);
+                for (m, b) in bounds.iter().enumerate() {
+                    if segment_meets(b, p, light) {
+                        prop_assert!(
+                            ids.contains(&(m as u32)) && lb.near2[m] < reach2,
+                            "box {m} {b:?} blocks {p:?} from {light:?} but is not listed"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_box_around_the_light_is_listed_everywhere() {
+        let light = DVec3::new(1.0, 2.0, 3.0);
+        let around = Aabb::new(light - DVec3::ONE, light + DVec3::ONE);
+        let far = Aabb::new(DVec3::splat(50.0), DVec3::splat(51.0));
+        let lb = LightBuffer::new(light, &[far, around]);
+        for d in [
+            DVec3::X,
+            -DVec3::Y,
+            DVec3::new(0.3, -0.2, -1.0),
+            DVec3::new(1.0, 1.0, 1.0),
+        ] {
+            assert!(lb.members_toward(light + d * 5.0).unwrap().contains(&1));
+        }
+        assert!(lb.members_toward(light).is_none());
+        // The far box is only toward itself.
+        assert!(lb.members_toward(DVec3::splat(60.0)).unwrap().contains(&0));
+        assert!(!lb
+            .members_toward(light - DVec3::splat(5.0))
+            .unwrap()
+            .contains(&0));
+    }
+}
