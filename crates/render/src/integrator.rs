@@ -27,7 +27,8 @@ pub struct TraceOptions {
     /// unblocked (every sample is still shaded, none traced). Penumbrae get every shadow ray.
     pub adaptive_area_lights: bool,
     /// Shadow rays toward point and spot lights look up a light buffer
-    /// ([`crate::accel::LightBuffer`]) instead of descending the BVH; the picture is the same.
+    /// ([`crate::accel::LightBuffer`]) instead of descending the BVH, and camera rays one
+    /// around the eye; the picture is the same.
     pub light_buffers: bool,
 }
 
@@ -200,10 +201,16 @@ pub struct Integrator<'w> {
     /// Per light: a light buffer over the world's members (point and spot lights of scenes
     /// with more than a few members).
     light_buffers: Vec<Option<LightBuffer>>,
+    /// The same cells around the eye, for camera rays.
+    eye_buffer: Option<LightBuffer>,
 }
 
-/// Scenes with at most this many members trace shadow rays through their BVH alone.
+/// Scenes with at most this many members trace shadow and camera rays through their BVH alone.
 const LIGHT_BUFFER_MIN_MEMBERS: usize = 8;
+
+/// Cells along a face edge of the eye buffer per square root of the member count (finer than
+/// a light's: camera rays look through a small part of the cube, one ray per pixel).
+const EYE_CELLS_PER_SQRT_MEMBER: f64 = 8.0;
 
 /// A deterministic hash (splitmix64), so area-light jitter depends only on where a sample is,
 /// never on which thread computes it.
@@ -229,25 +236,26 @@ impl<'w> Integrator<'w> {
             .map(|m| m.surface.coefficients())
             .collect();
         let members = world.root.prims();
+        let bounds: Vec<_> = members.iter().map(|m| m.bounds()).collect();
+        let buffered = opts.light_buffers && members.len() > LIGHT_BUFFER_MIN_MEMBERS;
         let light_buffers = world
             .lights
             .iter()
             .map(|l| {
-                (opts.shadows
-                    && opts.light_buffers
-                    && !l.is_jittered()
-                    && members.len() > LIGHT_BUFFER_MIN_MEMBERS)
-                    .then(|| {
-                        let bounds: Vec<_> = members.iter().map(|m| m.bounds()).collect();
-                        LightBuffer::new(l.position, &bounds)
-                    })
+                (buffered && opts.shadows && !l.is_jittered())
+                    .then(|| LightBuffer::new(l.position, &bounds))
             })
             .collect();
+        let eye_buffer = buffered.then(|| {
+            let n = (members.len() as f64).sqrt() * EYE_CELLS_PER_SQRT_MEMBER;
+            LightBuffer::with_cells(world.camera.eye(), &bounds, n.ceil() as usize)
+        });
         Integrator {
             world,
             opts,
             coefficients,
             light_buffers,
+            eye_buffer,
         }
     }
 
@@ -268,7 +276,13 @@ impl<'w> Integrator<'w> {
         st: &mut TraceState<'w>,
     ) -> Rgb {
         let world = self.world;
-        let Some(hit) = world.root.intersect(ray, 0.0, f64::INFINITY) else {
+        let hit = match &self.eye_buffer {
+            Some(eb) if depth == 0 && eb.starts_here(ray) => {
+                eb.nearest(world.root.prims(), ray, 0.0, f64::INFINITY)
+            }
+            _ => world.root.intersect(ray, 0.0, f64::INFINITY),
+        };
+        let Some(hit) = hit else {
             return world.background;
         };
         let s = hit.surface(ray);

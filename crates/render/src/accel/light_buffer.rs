@@ -1,4 +1,5 @@
-//! A light buffer (Haines & Greenberg 1986) for a point or spot light: a cube of direction
+//! A light buffer (Haines & Greenberg 1986) for a point or spot light, or an eye buffer for the
+//! camera rays (the same cells around the eye; Weghorst, Hooper & Greenberg 1984): a cube of direction
 //! cells around the light, each listing the scene members whose bounding box can be seen from
 //! the light through it. A shadow ray toward the light only needs the members of the cell its
 //! origin lies in: every point of the ray's segment is seen from the light in the same
@@ -18,7 +19,9 @@
 use glam::DVec3;
 
 use crate::geometry::{Aabb, Ray};
-use crate::shape::{Occlusion, Shape};
+use crate::shape::{Hit, Occlusion, Shape};
+
+use super::Nearest;
 
 /// Padding of the projected rectangles, face units.
 const PAD: f64 = 1e-9;
@@ -51,8 +54,13 @@ const OTHER: [(usize, usize); 3] = [(1, 2), (2, 0), (0, 1)];
 impl LightBuffer {
     /// Builds the buffer of a light at `position` over members with these world boxes.
     pub fn new(position: DVec3, bounds: &[Aabb]) -> Self {
-        let n = (((bounds.len() as f64).sqrt() * CELLS_PER_SQRT_MEMBER).ceil() as usize)
-            .clamp(8, MAX_N);
+        let n = ((bounds.len() as f64).sqrt() * CELLS_PER_SQRT_MEMBER).ceil() as usize;
+        Self::with_cells(position, bounds, n)
+    }
+
+    /// The same with `n` cells along each face edge (clamped to 8..=512).
+    pub fn with_cells(position: DVec3, bounds: &[Aabb], n: usize) -> Self {
+        let n = n.clamp(8, MAX_N);
         let cells = 6 * n * n;
         let near2: Vec<f64> = bounds
             .iter()
@@ -170,28 +178,41 @@ impl LightBuffer {
         }
     }
 
+    /// Where the buffer is centred.
+    pub fn position(&self) -> DVec3 {
+        self.position
+    }
+
     /// The members whose boxes can be seen from the light in the direction of `p`; `None` at
     /// the light itself (no direction: every member may block).
-    #[inline]
+    #[inline(always)]
     pub fn members_toward(&self, p: DVec3) -> Option<&[u32]> {
-        let d = p - self.position;
+        self.members_along(p - self.position)
+    }
+
+    /// The members whose boxes can be seen from the centre in direction `d`, nearest first;
+    /// `None` for a zero or non-finite direction.
+    #[inline(always)]
+    pub fn members_along(&self, d: DVec3) -> Option<&[u32]> {
         let ad = d.abs();
-        let a = if ad.x >= ad.y && ad.x >= ad.z {
-            0
+        // Major axis, its component and the other two in `OTHER` order, without indexing.
+        let (a, za, ub, vc) = if ad.x >= ad.y && ad.x >= ad.z {
+            (0, d.x, d.y, d.z)
         } else if ad.y >= ad.z {
-            1
+            (1, d.y, d.z, d.x)
         } else {
-            2
+            (2, d.z, d.x, d.y)
         };
-        let z = ad[a];
+        let z = za.abs();
         if !(z > 0.0 && z.is_finite()) {
             return None;
         }
-        let face = 2 * a + usize::from(d[a] < 0.0);
-        let (ob, oc) = OTHER[a];
+        let face = 2 * a + usize::from(za < 0.0);
         let n = self.n;
+        let half = 0.5 * n as f64;
+        let scale = half / z;
         let cell = |x: f64| -> usize {
-            let f = ((x / z + 1.0) * 0.5 * n as f64) as i64;
+            let f = (x * scale + half) as i64;
             if f < 0 {
                 0
             } else if f as usize >= n {
@@ -200,7 +221,7 @@ impl LightBuffer {
                 f as usize
             }
         };
-        let k = (face * n + cell(d[oc])) * n + cell(d[ob]);
+        let k = (face * n + cell(vc)) * n + cell(ub);
         Some(&self.ids[self.start[k] as usize..self.start[k + 1] as usize])
     }
 
@@ -237,6 +258,52 @@ impl LightBuffer {
                 .iter()
                 .find_map(|m| occluding(m.as_ref(), ray, t_min, t_max)),
         }
+    }
+}
+
+impl LightBuffer {
+    /// The nearest hit of `members` along a ray that starts exactly at the buffer's centre (a
+    /// camera ray from the eye), like a BVH nearest-hit query over them: members are tried
+    /// nearest box first, and the search stops at the first member whose box lies beyond the
+    /// best hit so far. `None` is also returned for rays from elsewhere: use
+    /// [`LightBuffer::starts_here`] first.
+    pub fn nearest<'a>(
+        &self,
+        members: &'a [Box<dyn Shape>],
+        ray: &Ray,
+        t_min: f64,
+        t_max: f64,
+    ) -> Option<Hit<'a>> {
+        let ids = match self.members_along(ray.dir) {
+            Some(ids) if self.starts_here(ray) => ids,
+            _ => return None,
+        };
+        let len2 = ray.dir.length_squared();
+        let inv = DVec3::ONE / ray.dir;
+        let mut near = Nearest::new(ray);
+        for &i in ids {
+            let limit = near.limit(t_max);
+            // Padded: the squared distances round.
+            if self.near2[i as usize] > limit * limit * len2 * (1.0 + 1e-9) {
+                break;
+            }
+            if self.boxes[i as usize]
+                .hit_interval(ray, inv, t_min, limit)
+                .is_none()
+            {
+                continue;
+            }
+            if let Some(h) = members[i as usize].intersect(ray, t_min, limit) {
+                near.offer(h);
+            }
+        }
+        near.into_hit()
+    }
+
+    /// Whether the ray starts exactly at the buffer's centre.
+    #[inline]
+    pub fn starts_here(&self, ray: &Ray) -> bool {
+        ray.origin == self.position
     }
 }
 
