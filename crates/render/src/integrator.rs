@@ -208,10 +208,6 @@ pub struct Integrator<'w> {
 /// Scenes with at most this many members trace shadow and camera rays through their BVH alone.
 const LIGHT_BUFFER_MIN_MEMBERS: usize = 8;
 
-/// Cells along a face edge of the eye buffer per square root of the member count (finer than
-/// a light's: camera rays look through a small part of the cube, one ray per pixel).
-const EYE_CELLS_PER_SQRT_MEMBER: f64 = 8.0;
-
 /// A deterministic hash (splitmix64), so area-light jitter depends only on where a sample is,
 /// never on which thread computes it.
 #[inline]
@@ -246,10 +242,7 @@ impl<'w> Integrator<'w> {
                     .then(|| LightBuffer::new(l.position, &bounds))
             })
             .collect();
-        let eye_buffer = buffered.then(|| {
-            let n = (members.len() as f64).sqrt() * EYE_CELLS_PER_SQRT_MEMBER;
-            LightBuffer::with_cells(world.camera.eye(), &bounds, n.ceil() as usize)
-        });
+        let eye_buffer = buffered.then(|| LightBuffer::new(world.camera.eye(), &bounds));
         Integrator {
             world,
             opts,

@@ -76,16 +76,21 @@ impl Picture {
     /// 8-bit RGB bytes, row-major.
     pub fn to_rgb8(&self, enc: Encoding) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.pixels.len() * 3);
-        for c in &self.pixels {
-            for v in c.map(f64::from) {
+        match enc {
+            // `x + 0.5` truncated is `x.round()` for 0 <= x <= 256 (the addition is exact
+            // there), without the libm call `round` is on baseline x86-64; the saturating cast
+            // sends NaN and negatives to 0, and `min` clamps the top: no branch per value.
+            Encoding::Direct => out.extend(
+                self.pixels
+                    .iter()
+                    .flatten()
+                    .map(|&v| ((f64::from(v) * 256.0 + 0.5) as u32).min(255) as u8),
+            ),
+            Encoding::Srgb => out.extend(self.pixels.iter().flatten().map(|&v| {
+                let v = f64::from(v);
                 let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
-                out.push(match enc {
-                    // `x + 0.5` truncated is `x.round()` for 0 <= x <= 256 (the addition is
-                    // exact there), without the libm call `round` is on baseline x86-64.
-                    Encoding::Direct => ((v * 256.0 + 0.5) as u32).min(255) as u8,
-                    Encoding::Srgb => (srgb_encode(v) * 255.0 + 0.5) as u8,
-                });
-            }
+                (srgb_encode(v) * 255.0 + 0.5) as u8
+            })),
         }
         out
     }
