@@ -113,8 +113,11 @@ pub fn render(
                     let mut st = TraceState::new(world);
                     let px = sampler.tile(x0, y0, x1, y1, &mut st);
                     let tw = (x1 - x0) as usize;
-                    for (k, c) in px.into_iter().enumerate() {
-                        band[(k / tw) * w + x0 as usize + k % tw] = crate::picture::to_pixel(c);
+                    for (row, line) in px.chunks_exact(tw).enumerate() {
+                        let at = row * w + x0 as usize;
+                        for (dst, &c) in band[at..at + tw].iter_mut().zip(line) {
+                            *dst = crate::picture::to_pixel(c);
+                        }
                     }
                     rays.add(&st.stats);
                     progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
