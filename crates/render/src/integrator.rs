@@ -198,15 +198,15 @@ pub struct Integrator<'w> {
     opts: TraceOptions,
     /// The surface coefficients of each material, derived once instead of at every hit.
     coefficients: Vec<Coefficients>,
-    /// Per light: a light buffer over the world's members (point and spot lights of scenes
-    /// with more than a few members).
+    /// Per light: a light buffer over the world's members (point and spot lights).
     light_buffers: Vec<Option<LightBuffer>>,
     /// The same cells around the eye, for camera rays.
     eye_buffer: Option<LightBuffer>,
 }
 
-/// Scenes with at most this many members trace shadow and camera rays through their BVH alone.
-const LIGHT_BUFFER_MIN_MEMBERS: usize = 8;
+/// Scenes with at most this many members trace shadow and camera rays through their BVH alone
+/// (for one member the buffer has nothing to choose).
+const LIGHT_BUFFER_MIN_MEMBERS: usize = 1;
 
 /// A deterministic hash (splitmix64), so area-light jitter depends only on where a sample is,
 /// never on which thread computes it.

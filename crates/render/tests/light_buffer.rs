@@ -37,8 +37,8 @@ fn light_buffers_change_nothing_in_the_picture() {
         let (scene, _) = prismtext_scene::read_scene(&path).expect("scene");
         let mut fonts = FontLibrary::new(SearchPaths::for_scene(scene.base_dir.as_deref()));
         let (world, _) = build_world(&scene, &mut fonts, &BuildOptions::default()).expect("world");
-        // Light buffers serve point and spot lights of scenes with more than 8 members.
-        if world.root.prims().len() > 8 && world.lights.iter().any(|l| !l.is_jittered()) {
+        // Light buffers serve point and spot lights of scenes with more than one member.
+        if world.root.prims().len() > 1 && world.lights.iter().any(|l| !l.is_jittered()) {
             buffered += 1;
         }
         let mut opts = RenderOptions::new(160, 120);
@@ -59,5 +59,5 @@ fn light_buffers_change_nothing_in_the_picture() {
             path.display()
         );
     }
-    assert!(buffered >= 2, "only {buffered} scenes use light buffers");
+    assert!(buffered >= 4, "only {buffered} scenes use light buffers");
 }
