@@ -4,7 +4,7 @@
 use glam::DVec3;
 
 use crate::accel::LightBuffer;
-use crate::geometry::{robust, Ray};
+use crate::geometry::{robust, Aabb, Ray};
 use crate::light::Light;
 use crate::material::{Coefficients, Rgb};
 use crate::shape::Shape;
@@ -202,6 +202,8 @@ pub struct Integrator<'w> {
     light_buffers: Vec<Option<LightBuffer>>,
     /// The same cells around the eye, for camera rays.
     eye_buffer: Option<LightBuffer>,
+    /// The world boxes of the root's members (shared by the buffers).
+    member_bounds: Vec<Aabb>,
 }
 
 /// Scenes with at most this many members trace shadow and camera rays through their BVH alone
@@ -232,7 +234,7 @@ impl<'w> Integrator<'w> {
             .map(|m| m.surface.coefficients())
             .collect();
         let members = world.root.prims();
-        let bounds: Vec<_> = members.iter().map(|m| m.bounds()).collect();
+        let bounds: Vec<Aabb> = members.iter().map(|m| m.bounds()).collect();
         let buffered = opts.light_buffers && members.len() > LIGHT_BUFFER_MIN_MEMBERS;
         let light_buffers = world
             .lights
@@ -249,6 +251,7 @@ impl<'w> Integrator<'w> {
             coefficients,
             light_buffers,
             eye_buffer,
+            member_bounds: bounds,
         }
     }
 
@@ -270,9 +273,13 @@ impl<'w> Integrator<'w> {
     ) -> Rgb {
         let world = self.world;
         let hit = match &self.eye_buffer {
-            Some(eb) if depth == 0 && eb.starts_here(ray) => {
-                eb.nearest(world.root.prims(), ray, 0.0, f64::INFINITY)
-            }
+            Some(eb) if depth == 0 && eb.starts_here(ray) => eb.nearest(
+                world.root.prims(),
+                &self.member_bounds,
+                ray,
+                0.0,
+                f64::INFINITY,
+            ),
             _ => world.root.intersect(ray, 0.0, f64::INFINITY),
         };
         let Some(hit) = hit else {
@@ -437,7 +444,14 @@ impl<'w> Integrator<'w> {
                 }
             }
             let blocker = match &self.light_buffers[li] {
-                Some(lb) => lb.occluder(world.root.prims(), at.flat_leaf, &sray, 0.0, tmax),
+                Some(lb) => lb.occluder(
+                    world.root.prims(),
+                    &self.member_bounds,
+                    at.flat_leaf,
+                    &sray,
+                    0.0,
+                    tmax,
+                ),
                 None => world.root.occluder(&sray, 0.0, tmax),
             };
             match blocker {

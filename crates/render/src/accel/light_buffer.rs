@@ -15,6 +15,10 @@
 //! hulls, and the extremes of `c / z` over a box are at its corners). A box holding the light
 //! is listed everywhere. Rectangles are padded by far more than the rounding of the
 //! projections.
+//!
+//! Memory per buffer: `6 n²` cell starts (4 bytes each, `n = 4 √members` clamped to 8..=512),
+//! 4 bytes per (cell, member) pair and 8 bytes per member; the members' boxes are shared by all
+//! buffers of a scene (the 2,165-glyph benchmark: about 0.8 MB per buffer).
 
 use glam::DVec3;
 
@@ -44,8 +48,6 @@ pub struct LightBuffer {
     /// Per member: the squared distance from the light to its box. A shadow ray's segment lies
     /// within `|origin − light|` of the light, so members at least that far cannot block it.
     near2: Vec<f64>,
-    /// Per member: its world box (a segment test before the member's own).
-    boxes: Vec<Aabb>,
 }
 
 /// The other two axes of a face's major axis.
@@ -174,7 +176,6 @@ impl LightBuffer {
             start,
             ids,
             near2,
-            boxes: bounds.to_vec(),
         }
     }
 
@@ -227,10 +228,12 @@ impl LightBuffer {
 
     /// The leaf of `members` that blocks a shadow ray from `ray.origin` toward this light
     /// (`t` in `(t_min, t_max)`, the light at `t = 1`), like a BVH occluder query over them.
-    /// `skip`: a member known not to block the ray (the flat surface the ray leaves).
+    /// `bounds`: the members' boxes, as given to [`LightBuffer::new`] (shared by the buffers of
+    /// all lights); `skip`: a member known not to block the ray (the flat surface it leaves).
     pub fn occluder<'a>(
         &self,
         members: &'a [Box<dyn Shape>],
+        bounds: &[Aabb],
         skip: Option<&dyn Shape>,
         ray: &Ray,
         t_min: f64,
@@ -248,7 +251,7 @@ impl LightBuffer {
                     .take_while(|&&i| self.near2[i as usize] < reach2)
                     .filter(|&&i| !skipped(i))
                     .filter(|&&i| {
-                        self.boxes[i as usize]
+                        bounds[i as usize]
                             .hit_interval(ray, inv, t_min, t_max)
                             .is_some()
                     })
@@ -265,11 +268,13 @@ impl LightBuffer {
     /// The nearest hit of `members` along a ray that starts exactly at the buffer's centre (a
     /// camera ray from the eye), like a BVH nearest-hit query over them: members are tried
     /// nearest box first, and the search stops at the first member whose box lies beyond the
-    /// best hit so far. `None` is also returned for rays from elsewhere: use
+    /// best hit so far (`bounds` as for [`LightBuffer::occluder`]). `None` is also returned for
+    /// rays from elsewhere: use
     /// [`LightBuffer::starts_here`] first.
     pub fn nearest<'a>(
         &self,
         members: &'a [Box<dyn Shape>],
+        bounds: &[Aabb],
         ray: &Ray,
         t_min: f64,
         t_max: f64,
@@ -287,7 +292,7 @@ impl LightBuffer {
             if self.near2[i as usize] > limit * limit * len2 * (1.0 + 1e-9) {
                 break;
             }
-            if self.boxes[i as usize]
+            if bounds[i as usize]
                 .hit_interval(ray, inv, t_min, limit)
                 .is_none()
             {
