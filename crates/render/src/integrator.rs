@@ -273,7 +273,7 @@ impl<'w> Integrator<'w> {
     ) -> Rgb {
         let world = self.world;
         let hit = match &self.eye_buffer {
-            Some(eb) if depth == 0 && eb.starts_here(ray) => eb.nearest(
+            Some(eb) if eb.starts_here(ray) => eb.nearest(
                 world.root.prims(),
                 &self.member_bounds,
                 ray,
@@ -322,11 +322,13 @@ impl<'w> Integrator<'w> {
         };
         for (li, light) in world.lights.iter().enumerate() {
             let n = light.sample_count();
-            if self.opts.adaptive_area_lights && n >= ADAPTIVE_MIN_SAMPLES {
-                // Probe samples spread over the light's strata first; when they agree (all
-                // reach the point, or none does), their mean stands for the whole light.
-                let probe = |k: u32| k * (n - 1) / (PROBES - 1);
-                let mut sum = Rgb::ZERO;
+            let mut sum = Rgb::ZERO;
+            // Adaptive: probe samples spread over the light's strata go first. None lit: the
+            // light is blocked here. All lit: the other samples are shaded but not traced.
+            let adaptive = self.opts.adaptive_area_lights && n >= ADAPTIVE_MIN_SAMPLES;
+            let probe = |k: u32| k * (n - 1) / (PROBES - 1);
+            let mut trace = true;
+            if adaptive {
                 let mut lit = 0;
                 for k in 0..PROBES {
                     if let Some(c) = self.light_sample(&at, light, li, probe(k), true, st) {
@@ -337,28 +339,19 @@ impl<'w> Integrator<'w> {
                 if lit == 0 {
                     continue;
                 }
-                // All probes lit: every sample is shaded, none is traced.
-                let trace = lit < PROBES;
-                let mut next_probe = 0;
-                for i in 0..n {
-                    if next_probe < PROBES && i == probe(next_probe) {
-                        next_probe += 1;
-                        continue;
-                    }
-                    if let Some(c) = self.light_sample(&at, light, li, i, trace, st) {
-                        sum += c;
-                    }
-                }
-                color += sum / n as f64;
-            } else {
-                let mut sum = Rgb::ZERO;
-                for i in 0..n {
-                    if let Some(c) = self.light_sample(&at, light, li, i, true, st) {
-                        sum += c;
-                    }
-                }
-                color += sum / n as f64;
+                trace = lit < PROBES;
             }
+            let mut next_probe = 0;
+            for i in 0..n {
+                if adaptive && next_probe < PROBES && i == probe(next_probe) {
+                    next_probe += 1;
+                    continue;
+                }
+                if let Some(c) = self.light_sample(&at, light, li, i, trace, st) {
+                    sum += c;
+                }
+            }
+            color += sum / n as f64;
         }
 
         if depth + 1 >= self.opts.max_depth {
@@ -397,6 +390,7 @@ impl<'w> Integrator<'w> {
         }
         color
     }
+
     /// The light that sample `i` of light `li` brings to a surface point: `None` when the
     /// light is behind the surface, outside its cone, or (with `shadow`, when shadows are on)
     /// blocked.

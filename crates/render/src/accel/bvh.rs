@@ -87,11 +87,7 @@ impl Bvh {
     /// The leaf that blocks the ray in `(t_min, t_max)`, if any: shadow rays remember it and
     /// test it first next time.
     pub fn occluder(&self, ray: &Ray, t_min: f64, t_max: f64) -> Option<&dyn Shape> {
-        match Shape::occluder(self, ray, t_min, t_max) {
-            Occlusion::Clear => None,
-            Occlusion::Blocked => Some(self),
-            Occlusion::By(leaf) => Some(leaf),
-        }
+        Shape::occluder(self, ray, t_min, t_max).blocker(self)
     }
 
     /// Number of (4-wide) nodes (for statistics).
@@ -212,29 +208,16 @@ impl Shape for Bvh {
     }
 
     fn occluded(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
-        let mut hit = false;
-        self.traverse(ray, t_min, t_max, |p, t_max| {
-            if p.occluded(ray, t_min, t_max) {
-                hit = true;
-                None
-            } else {
-                Some(t_max)
-            }
-        });
-        hit
+        !matches!(Shape::occluder(self, ray, t_min, t_max), Occlusion::Clear)
     }
 
     fn occluder<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Occlusion<'a> {
         let mut hit = Occlusion::Clear;
         self.traverse(ray, t_min, t_max, |p, t_max| {
-            match p.occluder(ray, t_min, t_max) {
-                Occlusion::Clear => Some(t_max),
-                Occlusion::Blocked => {
-                    hit = Occlusion::By(p);
-                    None
-                }
-                by => {
-                    hit = by;
+            match p.occluder(ray, t_min, t_max).blocker(p) {
+                None => Some(t_max),
+                Some(leaf) => {
+                    hit = Occlusion::By(leaf);
                     None
                 }
             }

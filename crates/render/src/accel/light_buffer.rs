@@ -1,7 +1,7 @@
 //! A light buffer (Haines & Greenberg 1986) for a point or spot light, or an eye buffer for the
-//! camera rays (the same cells around the eye; Weghorst, Hooper & Greenberg 1984): a cube of direction
-//! cells around the light, each listing the scene members whose bounding box can be seen from
-//! the light through it. A shadow ray toward the light only needs the members of the cell its
+//! camera rays (the same cells around the eye; Weghorst, Hooper & Greenberg 1984): a cube of
+//! direction cells around the light, each listing the scene members whose bounding box can be
+//! seen from the light through it. A shadow ray toward the light only needs the members of the cell its
 //! origin lies in: every point of the ray's segment is seen from the light in the same
 //! direction, so whatever blocks it is listed there. Most shadow rays meet an empty or short
 //! list instead of descending the BVH.
@@ -23,7 +23,7 @@
 use glam::DVec3;
 
 use crate::geometry::{Aabb, Ray};
-use crate::shape::{Hit, Occlusion, Shape};
+use crate::shape::{Hit, Shape};
 
 use super::Nearest;
 
@@ -56,13 +56,8 @@ const OTHER: [(usize, usize); 3] = [(1, 2), (2, 0), (0, 1)];
 impl LightBuffer {
     /// Builds the buffer of a light at `position` over members with these world boxes.
     pub fn new(position: DVec3, bounds: &[Aabb]) -> Self {
-        let n = ((bounds.len() as f64).sqrt() * CELLS_PER_SQRT_MEMBER).ceil() as usize;
-        Self::with_cells(position, bounds, n)
-    }
-
-    /// The same with `n` cells along each face edge (clamped to 8..=512).
-    pub fn with_cells(position: DVec3, bounds: &[Aabb], n: usize) -> Self {
-        let n = n.clamp(8, MAX_N);
+        let n = (((bounds.len() as f64).sqrt() * CELLS_PER_SQRT_MEMBER).ceil() as usize)
+            .clamp(8, MAX_N);
         let cells = 6 * n * n;
         let near2: Vec<f64> = bounds
             .iter()
@@ -80,14 +75,7 @@ impl LightBuffer {
         order.sort_by(|&a, &b| near2[a as usize].total_cmp(&near2[b as usize]));
         // (cell, member) pairs in that order.
         let mut pairs: Vec<(u32, u32)> = Vec::new();
-        let cell_of = |x: f64| -> usize {
-            let f = ((x + 1.0) * 0.5 * n as f64).floor();
-            if f.is_nan() || f < 0.0 {
-                0
-            } else {
-                (f as usize).min(n - 1)
-            }
-        };
+        let cell_of = |u: f64| cell_index((u + 1.0) * (0.5 * n as f64), n);
         for &m in &order {
             let b = &bounds[m as usize];
             if b.is_empty() {
@@ -179,11 +167,6 @@ impl LightBuffer {
         }
     }
 
-    /// Where the buffer is centred.
-    pub fn position(&self) -> DVec3 {
-        self.position
-    }
-
     /// The members whose boxes can be seen from the light in the direction of `p`; `None` at
     /// the light itself (no direction: every member may block).
     #[inline(always)]
@@ -210,18 +193,10 @@ impl LightBuffer {
         }
         let face = 2 * a + usize::from(za < 0.0);
         let n = self.n;
+        // (c / z + 1) n / 2 with one division.
         let half = 0.5 * n as f64;
         let scale = half / z;
-        let cell = |x: f64| -> usize {
-            let f = (x * scale + half) as i64;
-            if f < 0 {
-                0
-            } else if f as usize >= n {
-                n - 1
-            } else {
-                f as usize
-            }
-        };
+        let cell = |c: f64| cell_index(c * scale + half, n);
         let k = (face * n + cell(vc)) * n + cell(ub);
         Some(&self.ids[self.start[k] as usize..self.start[k + 1] as usize])
     }
@@ -255,22 +230,23 @@ impl LightBuffer {
                             .hit_interval(ray, inv, t_min, t_max)
                             .is_some()
                     })
-                    .find_map(|&i| occluding(members[i as usize].as_ref(), ray, t_min, t_max))
+                    .find_map(|&i| {
+                        let m = members[i as usize].as_ref();
+                        m.occluder(ray, t_min, t_max).blocker(m)
+                    })
             }
-            None => members
-                .iter()
-                .find_map(|m| occluding(m.as_ref(), ray, t_min, t_max)),
+            None => members.iter().find_map(|m| {
+                let m = m.as_ref();
+                m.occluder(ray, t_min, t_max).blocker(m)
+            }),
         }
     }
-}
 
-impl LightBuffer {
     /// The nearest hit of `members` along a ray that starts exactly at the buffer's centre (a
-    /// camera ray from the eye), like a BVH nearest-hit query over them: members are tried
-    /// nearest box first, and the search stops at the first member whose box lies beyond the
-    /// best hit so far (`bounds` as for [`LightBuffer::occluder`]). `None` is also returned for
-    /// rays from elsewhere: use
-    /// [`LightBuffer::starts_here`] first.
+    /// camera ray from the eye: check [`LightBuffer::starts_here`]), like a BVH nearest-hit
+    /// query over them: members are tried nearest box first, and the search stops at the first
+    /// member whose box lies beyond the best hit so far (`bounds` as for
+    /// [`LightBuffer::occluder`]).
     pub fn nearest<'a>(
         &self,
         members: &'a [Box<dyn Shape>],
@@ -279,10 +255,11 @@ impl LightBuffer {
         t_min: f64,
         t_max: f64,
     ) -> Option<Hit<'a>> {
-        let ids = match self.members_along(ray.dir) {
-            Some(ids) if self.starts_here(ray) => ids,
-            _ => return None,
-        };
+        debug_assert!(
+            self.starts_here(ray),
+            "the ray must start at the buffer's centre"
+        );
+        let ids = self.members_along(ray.dir)?;
         let len2 = ray.dir.length_squared();
         let inv = DVec3::ONE / ray.dir;
         let mut near = Nearest::new(ray);
@@ -312,13 +289,17 @@ impl LightBuffer {
     }
 }
 
-/// The leaf of `m` that blocks the ray, if any.
-#[inline]
-fn occluding<'a>(m: &'a dyn Shape, ray: &Ray, t_min: f64, t_max: f64) -> Option<&'a dyn Shape> {
-    match m.occluder(ray, t_min, t_max) {
-        Occlusion::Clear => None,
-        Occlusion::Blocked => Some(m),
-        Occlusion::By(leaf) => Some(leaf),
+/// The cell along a face edge of face coordinate `f = (u + 1) n / 2` (clamped; truncation is
+/// the floor for `f >= 0`, and NaN goes to 0).
+#[inline(always)]
+fn cell_index(f: f64, n: usize) -> usize {
+    let i = f as i64;
+    if i < 0 {
+        0
+    } else if i as usize >= n {
+        n - 1
+    } else {
+        i as usize
     }
 }
 

@@ -2,7 +2,7 @@
 //! and light buffers ([`LightBuffer`]) for shadow rays toward point and spot lights.
 //!
 //! (A uniform 2D grid over the glyphs of a text block was tried instead of BVH leaves: the
-//! same glyph tests and instruction count, 20% slower in wall time; see the render README.)
+//! same glyph tests, fewer instructions, 5–20% slower in wall time; see the render README.)
 
 mod build;
 mod bvh;

@@ -142,6 +142,18 @@ pub enum Occlusion<'a> {
     By(&'a dyn Shape),
 }
 
+impl<'a> Occlusion<'a> {
+    /// The leaf that blocks the ray, `shape` being the one asked.
+    #[inline]
+    pub fn blocker(self, shape: &'a dyn Shape) -> Option<&'a dyn Shape> {
+        match self {
+            Occlusion::Clear => None,
+            Occlusion::Blocked => Some(shape),
+            Occlusion::By(leaf) => Some(leaf),
+        }
+    }
+}
+
 /// Surface details in the leaf's own space.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct LocalSurface {

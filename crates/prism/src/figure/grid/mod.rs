@@ -1,0 +1,554 @@
+//! A uniform grid over the figure's pieces (em units, glyph frame) for a certified winding
+//! number at the start of a ray's needed stretch, after Nehab & Hoppe (2008): every cell stores
+//! the winding number at a sample point far from the outline and the pieces that touch the
+//! cell, so the winding at a point `P` of the cell is the sample's winding minus the crossings
+//! of the short segment `P → sample` with those few pieces.
+//!
+//! Exactness: the ray queries decide everything on one line with one classification of the
+//! vertices; a winding found by another line agrees with it except when `P` lies within
+//! rounding of the outline. So the grid answer is only used when it is certified: no crossing of
+//! the segment, nor of the ray's own line, within `eta` (a relative tolerance, ~1e-6 of the
+//! figure) of `P`; otherwise the caller falls back to the line method. The samples are checked
+//! at load time to lie farther than several `eta` from the outline (subdivision distance bound).
+
+use arrayvec::ArrayVec;
+use kurbo::{Point, Vec2};
+
+use super::query::{piece_crossings, piece_step, Crossing, CrossingSink, Line, Shrink};
+use super::PreparedFigure;
+use crate::stats::Sink;
+
+/// Relative tolerance (of the figure's size) within which a crossing is "near" a query point.
+const ETA_REL: f64 = 1e-6;
+/// Cells per piece aimed at (more cells: fewer pieces per cell, more memory). The winding grid
+/// wants small cells (a start point's cell then rarely holds a piece near it); the walk wants
+/// few columns per stretch, so it has its own coarser grid.
+const CELLS_PER_PIECE: usize = 32;
+/// Cells per piece of the walk's grid.
+const WALK_CELLS_PER_PIECE: usize = 4;
+/// Most cells along one axis.
+const MAX_SIDE: usize = 64;
+/// Bits of `Cell::packed` holding the id list start (bits 21..24 hold the sample index, bits
+/// 24..32 the sample's winding number as an `i8`).
+const START_MASK: u32 = (1 << SAMPLE_SHIFT) - 1;
+/// See `START_MASK`.
+const SAMPLE_SHIFT: u32 = 21;
+/// See `START_MASK`.
+const WINDING_SHIFT: u32 = 24;
+/// Marker of a cell without a certified sample (also for a winding number beyond ±127).
+const UNCERTIFIED: i32 = i32::MIN;
+/// The stored form of [`UNCERTIFIED`].
+const UNCERTIFIED_I8: i8 = i8::MIN;
+
+/// Sub-cells per cell along each axis (for the quick winding answer).
+const SUB: u32 = 4;
+
+/// One cell (8 bytes): where its piece ids start, the index of its sample offset and the
+/// winding number at the sample (packed, see `START_MASK`); for a cell holding pieces, a 2-bit
+/// code per `SUB × SUB` sub-cell (row-major, `SUB_*`).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Cell {
+    packed: u32,
+    sub: u32,
+}
+
+impl Cell {
+    fn new(start: u32, which: u32, winding: i32, sub: u32) -> Cell {
+        let w = if winding == UNCERTIFIED || !(-127..=127).contains(&winding) {
+            UNCERTIFIED_I8
+        } else {
+            winding as i8
+        };
+        Cell {
+            packed: (start & START_MASK)
+                | (which << SAMPLE_SHIFT)
+                | ((w as u8 as u32) << WINDING_SHIFT),
+            sub,
+        }
+    }
+
+    /// Start of the cell's piece ids.
+    #[inline(always)]
+    fn start(&self) -> usize {
+        (self.packed & START_MASK) as usize
+    }
+
+    /// Index of the sample offset.
+    #[inline(always)]
+    fn sample(&self) -> usize {
+        ((self.packed >> SAMPLE_SHIFT) & 7) as usize
+    }
+
+    /// The winding number at the sample, or [`UNCERTIFIED`].
+    #[inline(always)]
+    fn winding(&self) -> i32 {
+        let w = (self.packed >> WINDING_SHIFT) as u8 as i8;
+        if w == UNCERTIFIED_I8 {
+            UNCERTIFIED
+        } else {
+            w as i32
+        }
+    }
+}
+
+/// Sub-cell code: some piece may pass through it (padded): use the cell's certified method.
+const SUB_PIECES: u32 = 0;
+/// Sub-cell code: no piece passes within the padding, winding number 0 throughout.
+const SUB_ZERO: u32 = 1;
+/// Sub-cell code: no piece passes within the padding, winding number 1 throughout.
+const SUB_ONE: u32 = 2;
+
+/// The grid (see the module docs).
+#[derive(Clone, Debug)]
+pub(crate) struct Grid {
+    /// Lower corner of the grid (= the pieces' box), em.
+    lo: Point,
+    /// Upper corner, em.
+    hi: Point,
+    /// Cell size, em.
+    cell: Vec2,
+    /// Sub-cells per em (`SUB` per cell, a power of two: exact).
+    inv_sub_cell: Vec2,
+    nx: u32,
+    ny: u32,
+    /// `nx * ny + 1` entries (the last one only closes the id list).
+    cells: Vec<Cell>,
+    /// Piece ids per cell.
+    ids: Vec<u16>,
+    /// Near-tolerance, em.
+    pub(crate) eta: f64,
+    /// The walk's view of the grid for x-dominant (`[0]`) and y-dominant (`[1]`) lines.
+    axes: [Axis; 2],
+    /// Per column of each view, a bit per row whose cell holds pieces (rows <= 64); empty for
+    /// the winding grid, which is never walked.
+    occupied: [Vec<u64>; 2],
+}
+
+/// The grid seen from a line's dominant axis u (walked column by column) and the other axis v.
+#[derive(Clone, Copy, Debug)]
+struct Axis {
+    lo_u: f64,
+    lo_v: f64,
+    hi_u: f64,
+    hi_v: f64,
+    cell_u: f64,
+    inv_u: f64,
+    inv_v: f64,
+    n_u: i32,
+    n_v: i32,
+    /// Cell index steps per column and per row.
+    stride_u: u32,
+    stride_v: u32,
+}
+
+/// Minimum of two numbers that are never NaN here.
+#[inline(always)]
+fn fmin(a: f64, b: f64) -> f64 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// Maximum of two numbers that are never NaN here.
+#[inline(always)]
+fn fmax(a: f64, b: f64) -> f64 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}
+
+/// `x` clamped to `[0, hi]` (`hi >= 0`), by selects (`Ord::clamp` is not always inlined).
+#[inline(always)]
+fn iclamp(x: i32, hi: i32) -> i32 {
+    let x = if x < 0 { 0 } else { x };
+    if x > hi {
+        hi
+    } else {
+        x
+    }
+}
+
+/// Sample point offsets within a cell (fractions), tried in order: off the cell's centre so that
+/// round coordinates of font outlines do not fall on it.
+const SAMPLE_OFFSETS: [(f64, f64); 5] = [
+    (0.5371, 0.5213),
+    (0.2617, 0.2783),
+    (0.7639, 0.7411),
+    (0.2377, 0.7723),
+    (0.7821, 0.2269),
+];
+
+/// Crossings of a few pieces, flagging overflow.
+#[derive(Default)]
+struct Few {
+    v: ArrayVec<Crossing, 12>,
+    overflow: bool,
+}
+
+impl CrossingSink for Few {
+    #[inline]
+    fn push(&mut self, c: Crossing) {
+        if self.v.try_push(c).is_err() {
+            self.overflow = true;
+        }
+    }
+}
+
+/// Sample point `i` (of [`SAMPLE_OFFSETS`]) of cell `(ix, iy)` of a grid at `lo` with cells of
+/// size `cell` (the build and the queries compute it alike).
+#[inline(always)]
+fn sample_point(lo: Point, cell: Vec2, ix: usize, iy: usize, i: usize) -> Point {
+    let (fx, fy) = SAMPLE_OFFSETS[i];
+    Point::new(
+        lo.x + cell.x * (ix as f64 + fx),
+        lo.y + cell.y * (iy as f64 + fy),
+    )
+}
+
+impl Grid {
+    /// Heap and inline bytes.
+    pub(crate) fn memory_bytes(&self) -> usize {
+        std::mem::size_of::<Self>()
+            + self.cells.capacity() * std::mem::size_of::<Cell>()
+            + self.ids.capacity() * std::mem::size_of::<u16>()
+            + (self.occupied[0].capacity() + self.occupied[1].capacity()) * 8
+    }
+
+    /// The certified winding number at `p` (em), which must be the point at `g = line.g_a` of
+    /// the query line `line` (through the ray's projected origin), or `None` when `p` is too
+    /// near the outline (or its cell has no certified sample): then the caller uses the line
+    /// method. `eta_g` is the near-tolerance in units of `g` along `line`.
+    #[inline(always)]
+    pub(crate) fn winding<S: Sink>(
+        &self,
+        fig: &PreparedFigure,
+        p: Point,
+        line: &Line,
+        eta_g: f64,
+        sink: &mut S,
+    ) -> Option<i32> {
+        let eta = self.eta;
+        // (Non-short-circuit: one branch.)
+        if !((p.x >= self.lo.x - eta)
+            & (p.x <= self.hi.x + eta)
+            & (p.y >= self.lo.y - eta)
+            & (p.y <= self.hi.y + eta))
+        {
+            // Farther than eta from every piece (NaN lands here too, and is caught later).
+            return if p.is_finite() { Some(0) } else { None };
+        }
+        // Sub-cell coordinates (times SUB, a power of two: the cell index is the same as
+        // without the sub-cells).
+        let jx = (((p.x - self.lo.x) * self.inv_sub_cell.x) as u32).min(self.nx * SUB - 1);
+        let jy = (((p.y - self.lo.y) * self.inv_sub_cell.y) as u32).min(self.ny * SUB - 1);
+        let (ix, iy) = (jx / SUB, jy / SUB);
+        let k = (iy * self.nx + ix) as usize;
+        let cell = self.cells[k];
+        let code = (cell.sub >> (2 * ((jy % SUB) * SUB + jx % SUB))) & 3;
+        if code != SUB_PIECES {
+            return Some((code == SUB_ONE) as i32);
+        }
+        self.winding_near(fig, p, line, eta_g, (ix, iy, k), sink)
+    }
+
+    /// The rest of [`Grid::winding`] for a point in a sub-cell that pieces pass through (kept
+    /// out of line: the common cases above then cost no call).
+    #[inline(never)]
+    fn winding_near<S: Sink>(
+        &self,
+        fig: &PreparedFigure,
+        p: Point,
+        line: &Line,
+        eta_g: f64,
+        (ix, iy, k): (u32, u32, usize),
+        sink: &mut S,
+    ) -> Option<i32> {
+        let eta = self.eta;
+        let cell = self.cells[k];
+        let cell_winding = cell.winding();
+        if cell_winding == UNCERTIFIED {
+            return None;
+        }
+        let ids = &self.ids[cell.start()..self.cells[k + 1].start()];
+        if ids.is_empty() {
+            return Some(cell_winding);
+        }
+        // 1. No crossing of the ray's own line within eta of p.
+        let (g_lo, g_hi) = (line.g_a - eta_g, line.g_a + eta_g);
+        let mut near = Line {
+            g_a: g_lo,
+            g_b: g_hi,
+            shrink: Shrink::Off,
+            ..*line
+        };
+        let mut few = Few::default();
+        for &id in ids {
+            let pc = &fig.pieces[id as usize];
+            // A piece whose box is farther than eta_g (em, >= the window's half-length since
+            // |e| >= 1) from p has no crossing in the window.
+            let (lo, hi) = (pc.lo(), pc.hi());
+            if p.x < lo.x - eta_g || p.x > hi.x + eta_g || p.y < lo.y - eta_g || p.y > hi.y + eta_g
+            {
+                continue;
+            }
+            // Only pieces whose box's g-range meets the window can cross there (the same
+            // bound piece_crossings clamps its crossings to).
+            let (g_min, g_max) = near.box_g(pc.lo(), pc.hi());
+            if g_max < g_lo || g_min > g_hi {
+                continue;
+            }
+            let (h0, h3) = (near.h(pc.p[0]), near.h(pc.p[3]));
+            piece_step(pc, id as u32, h0, h3, &mut near, &mut few, sink);
+        }
+        if !few.v.is_empty() || few.overflow {
+            return None;
+        }
+        // 2. The segment p -> sample: its crossings give the winding difference.
+        let s = sample_point(self.lo, self.cell, ix as usize, iy as usize, cell.sample());
+        let d = s - p;
+        let m = d.x.abs().max(d.y.abs());
+        if m == 0.0 {
+            return Some(cell_winding);
+        }
+        let e = Vec2::new(d.x / m, d.y / m);
+        let g_s = e.dot(d);
+        let seg_eta = eta * 1.5;
+        let mut seg = Line {
+            o: p,
+            e,
+            g_a: -seg_eta,
+            g_b: g_s + seg_eta,
+            shrink: Shrink::Off,
+        };
+        let mut acc = 0;
+        for &id in ids {
+            let pc = &fig.pieces[id as usize];
+            let (h0, h3) = (seg.h(pc.p[0]), seg.h(pc.p[3]));
+            let (c0, c3) = (h0 >= 0.0, h3 >= 0.0);
+            if c0 == c3 && (!pc.cubic || (h0.abs() > pc.hull_margin && h3.abs() > pc.hull_margin)) {
+                continue; // hull rejection: no crossing at all
+            }
+            let (gx0, gx3) = (e.x * (pc.p[0].x - p.x), e.x * (pc.p[3].x - p.x));
+            let (gy0, gy3) = (e.y * (pc.p[0].y - p.y), e.y * (pc.p[3].y - p.y));
+            let g_min = gx0.min(gx3) + gy0.min(gy3);
+            let g_max = gx0.max(gx3) + gy0.max(gy3);
+            if g_min > seg_eta && g_max < g_s - seg_eta {
+                // Every crossing lies well inside the segment: their signs sum to the net.
+                acc += c0 as i32 - c3 as i32;
+                continue;
+            }
+            if g_max < -seg_eta || g_min > g_s + seg_eta {
+                continue;
+            }
+            few.v.clear();
+            piece_crossings(pc, id as u32, h0, h3, &mut seg, &mut few, sink);
+            if few.overflow {
+                return None;
+            }
+            for c in &few.v {
+                if c.g <= seg_eta || c.g >= g_s - seg_eta {
+                    return None;
+                }
+                acc += c.sign;
+            }
+        }
+        Some(cell_winding - acc)
+    }
+}
+
+impl Grid {
+    /// The crossings of the needed stretch `(line.g_a, line.g_b)` (pushed, unsorted; those at or
+    /// before `g_a` are dropped: the caller knows the winding there), found by walking the
+    /// cells the line's stretch passes through in ray order, each piece tested once. With
+    /// `Shrink::Lower` the walk stops once no unvisited cell can hold a crossing before the
+    /// first one found. The line is clipped to the grid (= the pieces' box) here.
+    /// Returns false (nothing done) when the figure has too many pieces for the visited mask.
+    #[inline]
+    pub(crate) fn stretch_query<S: Sink, C: CrossingSink>(
+        &self,
+        fig: &PreparedFigure,
+        line: &mut Line,
+        out: &mut C,
+        sink: &mut S,
+    ) -> bool {
+        if fig.pieces.len() > 128 {
+            return false;
+        }
+        let pad = 4.0 * self.eta;
+        // Dominant axis u (e_u is exactly ±1: the direction is scaled so), the other v.
+        let xdom = line.e.x.abs() >= line.e.y.abs();
+        let ax = &self.axes[!xdom as usize];
+        let (o_u, o_v, e_u, e_v) = if xdom {
+            (line.o.x, line.o.y, line.e.x, line.e.y)
+        } else {
+            (line.o.y, line.o.x, line.e.y, line.e.x)
+        };
+        let ee = line.e.dot(line.e);
+        // u(g) = o_u + e_u g / ee and g(u) = (u - o_u) ee e_u (1 / e_u = e_u).
+        let (g0, g1) = (line.g_a, line.g_b);
+        // Also true for NaN ends: nothing to walk.
+        if g0.partial_cmp(&g1) != Some(std::cmp::Ordering::Less) {
+            return true;
+        }
+        let inv_ee = 1.0 / ee;
+        // The stretch's u-range (g_b may be +inf), clipped to the grid's.
+        let (u0, u1) = (o_u + e_u * (g0 * inv_ee), o_u + e_u * (g1 * inv_ee));
+        let ua = fmax(fmin(u0, u1), ax.lo_u) - pad;
+        let ub = fmin(fmax(u0, u1), ax.hi_u) + pad;
+        if !matches!(
+            ua.partial_cmp(&ub),
+            Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
+        ) {
+            return true;
+        }
+        let slope = e_v * e_u;
+        // The line misses the grid's v-range over that u-range: nothing to find.
+        let (va, vb) = (o_v + (ua - o_u) * slope, o_v + (ub - o_u) * slope);
+        if (fmax(va, vb) < ax.lo_v - pad) | (fmin(va, vb) > ax.hi_v + pad) {
+            return true;
+        }
+        let last = ax.n_u - 1;
+        let col = |u: f64| iclamp(((u - ax.lo_u) * ax.inv_u) as i32, last);
+        let forward = e_u > 0.0;
+        let (ca, cb) = (col(ua), col(ub));
+        let (c_first, c_last) = ([cb, ca][forward as usize], [ca, cb][forward as usize]);
+        let step = 2 * forward as i32 - 1;
+        let g_per_u = ee * e_u;
+        // g1 may be +inf: the position scale comes from the clipped u-range.
+        let g_scale = fmax(((ua - o_u) * g_per_u).abs(), ((ub - o_u) * g_per_u).abs());
+        let pad_g = 1.5 * pad + 1e-12 * fmax(g0.abs(), g_scale);
+        let last_v = ax.n_v - 1;
+        let ax_occ: &[u64] = &self.occupied[!xdom as usize];
+        let mut mask = [0u64; 2];
+        let mut c = c_first;
+        loop {
+            // The column's u-interval (padded) within the stretch, the rows the line covers
+            // there, and of those the ones whose cells hold pieces.
+            let b0 = ax.lo_u + ax.cell_u * c as f64;
+            let b1 = b0 + ax.cell_u;
+            let occ = ax_occ[c as usize];
+            sink.count(|s| s.grid_columns_walked += 1);
+            if occ != 0 {
+                let cu0 = fmax(b0 - pad, ua);
+                let cu1 = fmin(b1 + pad, ub);
+                let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
+                let r0 = iclamp(((fmin(va, vb) - pad - ax.lo_v) * ax.inv_v) as i32, last_v);
+                let r1 = iclamp(((fmax(va, vb) + pad - ax.lo_v) * ax.inv_v) as i32, last_v);
+                let mut rows = occ & (u64::MAX >> (63 - r1)) & (u64::MAX << r0);
+                let base = c as u32 * ax.stride_u;
+                while rows != 0 {
+                    let r = rows.trailing_zeros();
+                    rows &= rows - 1;
+                    let k = (base + r * ax.stride_v) as usize;
+                    let (i0, i1) = (self.cells[k].start(), self.cells[k + 1].start());
+                    sink.count(|s| s.grid_cells_visited += 1);
+                    for &id in &self.ids[i0..i1] {
+                        let (word, bit) = ((id >> 6) as usize & 1, 1u64 << (id & 63));
+                        if mask[word] & bit != 0 {
+                            continue;
+                        }
+                        mask[word] |= bit;
+                        let pc = &fig.pieces[id as usize];
+                        let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
+                        piece_step(pc, id as u32, h0, h3, line, out, sink);
+                    }
+                }
+            }
+            if c == c_last {
+                break;
+            }
+            // Past the column's far edge every unvisited piece's crossings lie at g beyond it.
+            let far_u = [b0, b1][forward as usize];
+            if line.g_b <= (far_u - o_u) * g_per_u - pad_g {
+                break;
+            }
+            c += step;
+        }
+        true
+    }
+}
+
+mod build;
+
+#[cfg(test)]
+mod reference;
+
+#[cfg(test)]
+mod tests {
+    use kurbo::{Point, Vec2};
+    use prismtext_ppf::{Contour, Element, FillRule, Glyph};
+
+    use crate::figure::query::{Line, Shrink};
+    use crate::PreparedFigure;
+
+    /// A circle of four cubic arcs (radial error below 3e-4 r).
+    fn circle(cx: f64, cy: f64, r: f64) -> Contour {
+        let k = 0.552_284_749_831 * r;
+        let arcs = [
+            ((cx + r, cy), (cx + r, cy + k), (cx + k, cy + r)),
+            ((cx, cy + r), (cx - k, cy + r), (cx - r, cy + k)),
+            ((cx - r, cy), (cx - r, cy - k), (cx - k, cy - r)),
+            ((cx, cy - r), (cx + k, cy - r), (cx + r, cy - k)),
+        ];
+        Contour::new(
+            arcs.iter()
+                .map(|&(s, a, b)| Element::Cubic {
+                    start: Point::new(s.0, s.1),
+                    c1: Point::new(a.0, a.1),
+                    c2: Point::new(b.0, b.1),
+                })
+                .collect(),
+        )
+    }
+
+    /// The certified grid winding agrees with the exact geometry of a ring (two circles, even-odd)
+    /// at random points away from the outline, through random query lines, and certifies almost
+    /// all of them.
+    #[test]
+    fn grid_winding_matches_ring_geometry() {
+        let glyph = Glyph::new("ring", vec![circle(0.5, 0.5, 0.4), circle(0.5, 0.5, 0.2)]);
+        let fig = PreparedFigure::new(&glyph, FillRule::EvenOdd).unwrap();
+        let grid = fig.grid.as_ref().expect("grid");
+        let mut state = 0x1234_5678_9abc_def0u64;
+        let mut rnd = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut decided, mut certified) = (0, 0);
+        for _ in 0..20_000 {
+            let p = Point::new(rnd() * 1.2 - 0.1, rnd() * 1.2 - 0.1);
+            let rho = (p - Point::new(0.5, 0.5)).hypot();
+            if (rho - 0.4).abs() < 1e-3 || (rho - 0.2).abs() < 1e-3 {
+                continue;
+            }
+            decided += 1;
+            let want = rho > 0.2 && rho < 0.4;
+            let ang = rnd() * std::f64::consts::TAU;
+            let d = Vec2::new(ang.cos(), ang.sin());
+            let e = d / d.x.abs().max(d.y.abs());
+            let o = p - e * (rnd() * 3.0);
+            let line = Line {
+                o,
+                e,
+                g_a: e.dot(p - o),
+                g_b: f64::INFINITY,
+                shrink: Shrink::Off,
+            };
+            if let Some(w) = grid.winding(&fig, p, &line, 1.5 * grid.eta, &mut ()) {
+                certified += 1;
+                assert_eq!(FillRule::EvenOdd.is_inside(w), want, "p = {p:?}");
+                assert_eq!(w, fig.winding_2d(p), "p = {p:?}");
+            }
+        }
+        assert!(
+            certified as f64 >= 0.999 * decided as f64,
+            "{certified} of {decided}"
+        );
+    }
+}
