@@ -282,7 +282,9 @@ impl<'w> Integrator<'w> {
             ),
             _ => world.root.intersect(ray, 0.0, f64::INFINITY),
         };
-        let Some(hit) = hit else {
+        // By reference: the callee wrote the hit in pieces, and a copy would reload it whole
+        // (a store-forwarding stall on every camera ray).
+        let Some(hit) = &hit else {
             return world.background;
         };
         let s = hit.surface(ray);
@@ -297,11 +299,10 @@ impl<'w> Integrator<'w> {
         // Which side the ray arrives from, by the geometric normal (robust for open surfaces).
         let from_outside = s.ng.dot(dir) < 0.0;
         // Normals facing the viewer (RTrace normal mode 0).
-        let (ng, mut ns) = if from_outside {
-            (s.ng, s.ns)
-        } else {
-            (-s.ng, -s.ns)
-        };
+        // By a sign factor rather than a select: a select copies the vectors through memory
+        // whole, just after `surface` stored them in pieces (a store-forwarding stall).
+        let side = if from_outside { 1.0 } else { -1.0 };
+        let (ng, mut ns) = (s.ng * side, s.ns * side);
         if ns.dot(view) < 0.0 {
             ns = ng;
         }
@@ -418,7 +419,8 @@ impl<'w> Integrator<'w> {
         if dist <= 0.0 {
             return None;
         }
-        let l = to_light / dist;
+        // One division: three would wait on the square root three times.
+        let l = to_light * (1.0 / dist);
         let ndl = at.ns.dot(l);
         // A light behind the geometric surface cannot reach it, whatever the shading normal
         // says.

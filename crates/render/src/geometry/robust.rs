@@ -47,23 +47,34 @@ pub fn spawn(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> Ray {
 }
 
 /// The offset origin used by [`spawn`].
-#[inline]
+#[inline(always)]
 pub fn offset_origin(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> DVec3 {
     let d = ng.abs().dot(p_err);
     let mut offset = ng * d;
     if dir.dot(ng) < 0.0 {
         offset = -offset;
     }
-    let mut o = p + offset;
+    let o = p + offset;
     // Round away from p so that the addition's own rounding cannot pull the origin back.
-    for k in 0..3 {
-        if offset[k] > 0.0 {
-            o[k] = next_up(o[k]);
-        } else if offset[k] < 0.0 {
-            o[k] = next_down(o[k]);
-        }
+    // Per component, unrolled: a loop kept this out of line, and its result went through
+    // memory in pieces (a store-forwarding stall at every shadow ray).
+    DVec3::new(
+        away(o.x, offset.x),
+        away(o.y, offset.y),
+        away(o.z, offset.z),
+    )
+}
+
+/// `x` moved one ulp in the direction of `offset`'s sign (unchanged for a zero offset).
+#[inline(always)]
+fn away(x: f64, offset: f64) -> f64 {
+    if offset > 0.0 {
+        next_up(x)
+    } else if offset < 0.0 {
+        next_down(x)
+    } else {
+        x
     }
-    o
 }
 
 /// Spawns a shadow ray from `p` toward the point `target`; the ray's `t` runs to 1 at the
