@@ -352,7 +352,8 @@ impl<'w> Integrator<'w> {
                     sum += c;
                 }
             }
-            color += sum / n as f64;
+            // (No division for the one sample of a point light.)
+            color += if n == 1 { sum } else { sum / n as f64 };
         }
 
         if depth + 1 >= self.opts.max_depth {
@@ -415,19 +416,17 @@ impl<'w> Integrator<'w> {
             light.position
         };
         let to_light = lp - at.p;
-        let dist = to_light.length();
-        if dist <= 0.0 {
-            return None;
-        }
-        // One division: three would wait on the square root three times.
-        let l = to_light * (1.0 / dist);
-        let ndl = at.ns.dot(l);
         // A light behind the geometric surface cannot reach it, whatever the shading normal
-        // says.
-        if ndl <= 0.0 || at.ng.dot(l) <= 0.0 {
+        // says. Signs first, on the unnormalised direction (false for a zero or NaN one): the
+        // square root and the division are left until the sample is known to count.
+        if !(at.ns.dot(to_light) > 0.0 && at.ng.dot(to_light) > 0.0) {
             return None;
         }
-        let cone = light.cone_factor(-l);
+        let cone = if light.has_cone() {
+            light.cone_factor(-to_light.normalize())
+        } else {
+            1.0
+        };
         if cone <= 0.0 {
             return None;
         }
@@ -457,6 +456,13 @@ impl<'w> Integrator<'w> {
                 }
                 None => st.occluders[li] = None,
             }
+        }
+        let dist = to_light.length();
+        // One division: three would wait on the square root three times.
+        let l = to_light * (1.0 / dist);
+        let ndl = at.ns.dot(l);
+        if ndl.is_nan() || ndl <= 0.0 {
+            return None;
         }
         let att = world.attenuation.factor(dist);
         let fall = Rgb::ONE - light.attenuated * (1.0 - att);

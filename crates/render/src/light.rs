@@ -112,6 +112,12 @@ impl Light {
         }
     }
 
+    /// Whether [`Light::cone_factor`] can be other than 1 (a spot light).
+    #[inline]
+    pub fn has_cone(&self) -> bool {
+        matches!(self.kind, LightKind::Spot { .. })
+    }
+
     /// Spot fall-off toward `dir_from_light` (unit, from the light to the point); 1 for lights
     /// without a cone.
     pub fn cone_factor(&self, dir_from_light: DVec3) -> f64 {
