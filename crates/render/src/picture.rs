@@ -98,7 +98,14 @@ impl Picture {
     /// Encodes as PNG.
     pub fn to_png(&self, enc: Encoding) -> Result<Vec<u8>, String> {
         let mut buf = Vec::new();
-        let encoder = ::image::codecs::png::PngEncoder::new(&mut buf);
+        // Fast deflate with the Paeth filter on every row: on the 1920x1080 benchmark picture
+        // 7.6 ms and 1.08 MB, against 20.7 ms and 1.07 MB for the default per-row adaptive
+        // filter choice (and 111 ms, 0.68 MB, for the balanced deflate level).
+        let encoder = ::image::codecs::png::PngEncoder::new_with_quality(
+            &mut buf,
+            ::image::codecs::png::CompressionType::Fast,
+            ::image::codecs::png::FilterType::Paeth,
+        );
         ::image::ImageEncoder::write_image(
             encoder,
             &self.to_rgb8(enc),
