@@ -80,6 +80,7 @@ impl Picture {
             // `x + 0.5` truncated is `x.round()` for 0 <= x <= 256 (the addition is exact
             // there), without the libm call `round` is on baseline x86-64; the saturating cast
             // sends NaN and negatives to 0, and `min` clamps the top: no branch per value.
+            // (Not in f32: 0.4999999 + 0.5 rounds up to 1 there.)
             Encoding::Direct => out.extend(
                 self.pixels
                     .iter()
@@ -177,6 +178,40 @@ mod tests {
         for i in 0..=100 {
             let v = i as f64 / 100.0;
             assert!((srgb_decode(srgb_encode(v)) - v).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn direct_quantisation_rounds_half_up_at_every_boundary() {
+        // Round half up of 256 v, clamped, by integer arithmetic on the exact value.
+        let exact = |v: f32| -> u8 {
+            if v.is_nan() || v <= 0.0 {
+                return 0;
+            }
+            let x = f64::from(v) * 256.0; // exact
+            let f = x.floor();
+            (if x - f >= 0.5 { f + 1.0 } else { f }).min(255.0) as u8
+        };
+        let mut values: Vec<f32> = (0..=1_100_000u32)
+            .map(|i| f32::from_bits(i * 1000))
+            .filter(|v| *v <= 1.1)
+            .collect();
+        // Around every rounding boundary (k + 0.5) / 256, a few ulps either side.
+        for k in 0..=256 {
+            let b = (k as f32 + 0.5) / 256.0;
+            for d in -8i32..=8 {
+                values.push(f32::from_bits((b.to_bits() as i32 + d) as u32));
+            }
+        }
+        values.extend([f32::NAN, -0.0, -1.0, f32::INFINITY, f32::MIN_POSITIVE]);
+        let pic = Picture {
+            width: values.len() as u32,
+            height: 1,
+            pixels: values.iter().map(|&v| [v, v, v]).collect(),
+        };
+        let bytes = pic.to_rgb8(Encoding::Direct);
+        for (i, &v) in values.iter().enumerate() {
+            assert_eq!(bytes[3 * i], exact(v), "{v:e}");
         }
     }
 
