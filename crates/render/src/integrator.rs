@@ -204,6 +204,8 @@ pub struct Integrator<'w> {
     eye_buffer: Option<LightBuffer>,
     /// The world boxes of the root's members (shared by the buffers).
     member_bounds: Vec<Aabb>,
+    /// Some light is jittered (see [`Integrator::uses_seeds`]).
+    uses_seeds: bool,
 }
 
 /// Scenes with at most this many members trace shadow and camera rays through their BVH alone
@@ -252,7 +254,15 @@ impl<'w> Integrator<'w> {
             light_buffers,
             eye_buffer,
             member_bounds: bounds,
+            uses_seeds: world.lights.iter().any(|l| l.is_jittered()),
         }
+    }
+
+    /// Whether the picture depends on the samples' seeds (some light is jittered); when not,
+    /// a sampler may pass any seed.
+    #[inline]
+    pub fn uses_seeds(&self) -> bool {
+        self.uses_seeds
     }
 
     /// The colour seen along a camera ray; `seed` identifies the sample (for area-light

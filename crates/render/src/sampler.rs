@@ -40,7 +40,12 @@ impl<'w> TileSampler<'_, 'w> {
     #[inline]
     fn sample(&self, x: f64, y: f64, stats: &mut TraceState<'w>) -> Rgb {
         let ray = self.cam.ray(x, y, self.width, self.height);
-        let seed = hash64(x.to_bits() ^ hash64(y.to_bits()));
+        // Seeds only drive the jitter of area lights: without one, no hashing per sample.
+        let seed = if self.integrator.uses_seeds() {
+            hash64(x.to_bits() ^ hash64(y.to_bits()))
+        } else {
+            0
+        };
         self.integrator.trace_primary(&ray, seed, stats)
     }
 
