@@ -415,3 +415,46 @@ fn group_flip(
     };
     (i, Some(hit))
 }
+
+/// Whether the local ray has any surface crossing in `(t_min, t_max)` (a shadow ray's
+/// question). First a few points of the ray inside the slab are looked up in the grid's
+/// sub-cells: one certainly inside the solid, with the ray's start or end outside the slab,
+/// means the ray crosses the surface between them. Otherwise the nearest-hit query decides.
+#[inline]
+pub(crate) fn occluded_local(
+    fig: &PreparedFigure,
+    local: &Ray,
+    (t_min, t_max): (f64, f64),
+) -> bool {
+    let (o, d) = (local.origin, local.dir);
+    if let Some(grid) = &fig.grid {
+        if d.z != 0.0 {
+            let t0 = -o.z / d.z;
+            let t1 = (1.0 - o.z) / d.z;
+            let (t_lo, t_hi) = (t0.min(t1), t0.max(t1));
+            // The ray's start (at t_min) or end (at t_max) strictly outside the slab, so
+            // outside the solid.
+            let ends_outside = t_lo > t_min || t_hi < t_max;
+            let (a, b) = (t_lo.max(t_min), t_hi.min(t_max));
+            if ends_outside && a < b {
+                let inside_at = |t: f64| {
+                    let p = Point::new(o.x + t * d.x, o.y + t * d.y);
+                    grid.certainly_inside(p)
+                };
+                // Strictly between a and b (inside the slab, not on a cap).
+                if inside_at(0.5 * (a + b))
+                    || inside_at(0.75 * a + 0.25 * b)
+                    || inside_at(0.25 * a + 0.75 * b)
+                {
+                    return true;
+                }
+            }
+        }
+    }
+    let mut any = false;
+    intersect_local(fig, local, (t_min, t_max), true, &mut (), |_| {
+        any = true;
+        false
+    });
+    any
+}

@@ -82,6 +82,13 @@ impl PrismInstance {
         first
     }
 
+    /// Whether any crossing has `t` in `(t_min, t_max)` (shadow rays): the same answer as
+    /// `intersect(..).is_some()`, often without searching for the nearest crossing.
+    pub fn occluded(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
+        let l = self.frame.ray(ray);
+        crate::fast::occluded_local(&self.figure, &l, (t_min, t_max))
+    }
+
     /// Appends all crossings with `t` in `(t_min, t_max)` in increasing `t` (for CSG); they
     /// alternate enter/leave.
     pub fn intersect_all(&self, ray: &Ray, t_min: f64, t_max: f64, out: &mut Vec<Hit>) {

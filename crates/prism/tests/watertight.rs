@@ -58,14 +58,30 @@ fn placements() -> [Placement; 3] {
 }
 
 fn run(rays_per_glyph: usize, fill: FillRule, seed: u64) -> (u64, u64) {
+    let mut totals = (0, 0);
+    for name in TEST_FONTS {
+        let Some(font) = legacy_font(name) else {
+            return totals;
+        };
+        let (r, d) = run_font(name, &font.glyphs, rays_per_glyph, fill, seed);
+        totals = (totals.0 + r, totals.1 + d);
+    }
+    totals
+}
+
+/// The checks on rays through every glyph of `glyphs`.
+fn run_font(
+    name: &str,
+    glyphs: &[Glyph],
+    rays_per_glyph: usize,
+    fill: FillRule,
+    seed: u64,
+) -> (u64, u64) {
     let mut rng = Rng(seed);
     let mut rays = 0u64;
     let mut decided = 0u64;
-    for name in TEST_FONTS {
-        let Some(font) = legacy_font(name) else {
-            return (0, 0);
-        };
-        for glyph in &font.glyphs {
+    {
+        for glyph in glyphs {
             let fig = Arc::new(PreparedFigure::new(glyph, fill).unwrap());
             for p in placements() {
                 let inst = PrismInstance::new(fig.clone(), p).unwrap();
@@ -117,6 +133,13 @@ fn run(rays_per_glyph: usize, fill: FillRule, seed: u64) -> (u64, u64) {
                         inst.intersect(&ray, 0.0, f64::INFINITY),
                         fwd.first().copied()
                     );
+                    // The shadow-ray question agrees.
+                    assert_eq!(
+                        inst.occluded(&ray, 0.0, f64::INFINITY),
+                        !fwd.is_empty(),
+                        "{name} /{} {ray:?}",
+                        glyph.name
+                    );
                     // Any window (t1, t2) sees exactly the crossings inside it.
                     if all.len() >= 2 {
                         let t1 = all[0].t + (all[1].t - all[0].t) * rng.f64();
@@ -137,12 +160,31 @@ fn run(rays_per_glyph: usize, fill: FillRule, seed: u64) -> (u64, u64) {
                         }
                         let near = inst.intersect(&ray, t1, t2);
                         assert_eq!(near.map(|h| h.entering), want.first().map(|h| h.entering));
+                        assert_eq!(inst.occluded(&ray, t1, t2), !want.is_empty());
+                        // A segment between two points of the ray, as shadow rays are.
+                        let (s1, s2) = (t1 - 0.3 * rng.f64(), t2 + 0.3 * rng.f64());
+                        let mut seg = Vec::new();
+                        inst.intersect_all(&ray, s1, s2, &mut seg);
+                        assert_eq!(inst.occluded(&ray, s1, s2), !seg.is_empty());
                     }
                 }
             }
         }
     }
     (rays, decided)
+}
+
+/// Converted TrueType glyphs: clockwise outlines (winding -1 inside), non-zero fill, with
+/// overlapping contours; every glyph of a shipped font (no shared folder needed).
+#[test]
+fn watertight_shipped_truetype_font() {
+    let font = shipped_font("DejaVuSansMono.ppf");
+    let (rays, decided) = run_font("DejaVuSansMono", &font.glyphs, 2, FillRule::NonZero, 14);
+    assert!(
+        rays > 1000 && decided > 1000,
+        "{rays} rays, {decided} decided"
+    );
+    println!("{rays} rays, {decided} oracle-decided states");
 }
 
 #[test]

@@ -28,6 +28,14 @@ pub fn legacy_font(name: &str) -> Option<Font> {
     Some(prismtext_ppf::parse_ppf(&text).expect("legacy font parses"))
 }
 
+/// Loads a font shipped with the project (`fonts/`, converted TrueType: clockwise outlines,
+/// winding -1 inside, non-zero fill).
+pub fn shipped_font(name: &str) -> Font {
+    let path =
+        std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../fonts/")).join(name);
+    prismtext_ppf::read_ppf(&path).expect("shipped font parses")
+}
+
 /// A polygon contour.
 pub fn poly(points: &[(f64, f64)]) -> Contour {
     Contour::new(

@@ -99,6 +99,15 @@ impl Shape for GlyphPrism {
         self.inst.intersect(&r, t_min, t_max).map(|h| self.wrap(h))
     }
 
+    #[inline]
+    fn occluded(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
+        let r = prismtext_prism::Ray {
+            origin: ray.origin,
+            dir: ray.dir,
+        };
+        self.inst.occluded(&r, t_min, t_max)
+    }
+
     fn intersect_all<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64, out: &mut Vec<Hit<'a>>) {
         let r = prismtext_prism::Ray {
             origin: ray.origin,

@@ -6,7 +6,8 @@ use kurbo::{CubicBez, ParamCurve, Point, Vec2};
 
 use super::{
     fmax, fmin, sample_point, Axis, Cell, Grid, CELLS_PER_PIECE, ETA_REL, MAX_SIDE, SAMPLE_OFFSETS,
-    START_MASK, SUB, SUB_ONE, SUB_PIECES, SUB_ZERO, UNCERTIFIED, WALK_CELLS_PER_PIECE,
+    START_MASK, SUB, SUB_MINUS_ONE, SUB_ONE, SUB_PIECES, SUB_ZERO, UNCERTIFIED,
+    WALK_CELLS_PER_PIECE,
 };
 use crate::figure::piece::Piece;
 use crate::figure::query::{Crossing, Line, Reach, Shrink};
@@ -124,14 +125,15 @@ pub(super) fn sub_code(w: i32) -> u32 {
     match w {
         0 => SUB_ZERO,
         1 => SUB_ONE,
+        -1 => SUB_MINUS_ONE,
         _ => SUB_PIECES,
     }
 }
 
 /// The sub-cell codes of a cell without pieces whose sample has winding `w`: that winding holds
-/// throughout (as `winding` answers for an empty cell), when it is 0 or 1.
+/// throughout (as `winding` answers for an empty cell), when it is -1, 0 or 1.
 pub(super) fn uniform_subs(w: i32) -> u32 {
-    if w == 0 || w == 1 {
+    if (-1..=1).contains(&w) {
         (0..SUB * SUB).fold(0, |sub, j| sub | sub_code(w) << (2 * j))
     } else {
         0

@@ -97,6 +97,16 @@ const SUB_PIECES: u32 = 0;
 const SUB_ZERO: u32 = 1;
 /// Sub-cell code: no piece passes within the padding, winding number 1 throughout.
 const SUB_ONE: u32 = 2;
+/// Sub-cell code: no piece passes within the padding, winding number -1 throughout (the inside
+/// of clockwise outlines, e.g. every TrueType font's: without this code each point inside
+/// their strokes took the slow path).
+const SUB_MINUS_ONE: u32 = 3;
+
+/// The winding number of a piece-free sub-cell code.
+#[inline(always)]
+fn sub_winding(code: u32) -> i32 {
+    (code == SUB_ONE) as i32 - (code == SUB_MINUS_ONE) as i32
+}
 
 /// The grid (see the module docs).
 #[derive(Clone, Debug)]
@@ -250,7 +260,7 @@ impl Grid {
         let cell = self.cells[k];
         let code = (cell.sub >> (2 * ((jy % SUB) * SUB + jx % SUB))) & 3;
         if code != SUB_PIECES {
-            return Some((code == SUB_ONE) as i32);
+            return Some(sub_winding(code));
         }
         self.winding_near(fig, p, line, eta_g, (ix, iy, k), sink)
     }
@@ -469,6 +479,24 @@ impl Grid {
             c += step;
         }
         true
+    }
+}
+
+/// Sub-cell answers alone (shadow rays' quick test).
+impl Grid {
+    /// Whether `p` (em) lies in a sub-cell that no piece comes near and where the winding
+    /// number is 1 or -1 throughout (so `p` is inside under either fill rule, farther than the
+    /// padding from the outline); `false` means "not known", never "outside".
+    #[inline(always)]
+    pub(crate) fn certainly_inside(&self, p: Point) -> bool {
+        if !((p.x >= self.lo.x) & (p.x < self.hi.x) & (p.y >= self.lo.y) & (p.y < self.hi.y)) {
+            return false; // (NaN too)
+        }
+        let jx = (((p.x - self.lo.x) * self.inv_sub_cell.x) as u32).min(self.nx * SUB - 1);
+        let jy = (((p.y - self.lo.y) * self.inv_sub_cell.y) as u32).min(self.ny * SUB - 1);
+        let k = ((jy / SUB) * self.nx + jx / SUB) as usize;
+        let code = (self.cells[k].sub >> (2 * ((jy % SUB) * SUB + jx % SUB))) & 3;
+        code == SUB_ONE || code == SUB_MINUS_ONE
     }
 }
 
