@@ -5,7 +5,7 @@ use glam::DVec3;
 
 use crate::accel::LightBuffer;
 use crate::geometry::{robust, Aabb, Ray};
-use crate::light::Light;
+use crate::light::{spiral_turns, Light, LightKind};
 use crate::material::{Coefficients, Rgb};
 use crate::shape::Shape;
 use crate::world::World;
@@ -206,6 +206,8 @@ pub struct Integrator<'w> {
     member_bounds: Vec<Aabb>,
     /// Some light is jittered (see [`Integrator::uses_seeds`]).
     uses_seeds: bool,
+    /// `(cos, sin)` of [`spiral_turns`] for every sample index of the sphere lights.
+    spiral: Vec<(f64, f64)>,
 }
 
 /// Scenes with at most this many members trace shadow and camera rays through their BVH alone
@@ -255,6 +257,16 @@ impl<'w> Integrator<'w> {
             eye_buffer,
             member_bounds: bounds,
             uses_seeds: world.lights.iter().any(|l| l.is_jittered()),
+            spiral: (0..world
+                .lights
+                .iter()
+                .filter(|l| matches!(l.kind, LightKind::Sphere { .. }))
+                .map(|l| l.sample_count())
+                .max()
+                .unwrap_or(0))
+                .map(|i| (std::f64::consts::TAU * spiral_turns(i)).sin_cos())
+                .map(|(sin, cos)| (cos, sin))
+                .collect(),
         }
     }
 
@@ -328,11 +340,22 @@ impl<'w> Integrator<'w> {
             has_spec: k.specular.max_element() > 0.0,
             depth,
             seed,
+            spin: (0.0, 1.0),
             // A flat leaf cannot shadow its own surface: shadow rays need not test it.
             flat_leaf: (hit.xf.is_none() && hit.leaf.is_flat()).then_some(hit.leaf),
         };
         for (li, light) in world.lights.iter().enumerate() {
             let n = light.sample_count();
+            // The turn of a sphere light's sample spiral at this point.
+            let spin = if matches!(light.kind, LightKind::Sphere { .. }) {
+                let h = hash64(
+                    seed ^ hash64(((depth as u64) << 48) ^ ((li as u64) << 32) ^ 0x5350_494e),
+                );
+                (std::f64::consts::TAU * unit_f64(h)).sin_cos()
+            } else {
+                (0.0, 1.0)
+            };
+            let at = ShadePoint { spin, ..at };
             let mut sum = Rgb::ZERO;
             // Adaptive: probe samples spread over the light's strata go first. None lit: the
             // light is blocked here. All lit: the other samples are shaded but not traced.
@@ -421,7 +444,14 @@ impl<'w> Integrator<'w> {
             let h = hash64(
                 at.seed ^ hash64(((at.depth as u64) << 48) ^ ((li as u64) << 32) ^ i as u64),
             );
-            light.sample_point(i, unit_f64(h), unit_f64(hash64(h)))
+            let longitude = match self.spiral.get(i as usize) {
+                Some(&(c, s)) => {
+                    let (ss, cs) = at.spin;
+                    (c * cs - s * ss, s * cs + c * ss)
+                }
+                None => (0.0, 0.0), // (not a sphere light)
+            };
+            light.sample_point(i, unit_f64(h), unit_f64(hash64(h)), longitude)
         } else {
             light.position
         };
@@ -502,6 +532,8 @@ struct ShadePoint<'k, 'w> {
     has_spec: bool,
     depth: u32,
     seed: u64,
+    /// `(sin, cos)` of the turn of the current sphere light's sample spiral.
+    spin: (f64, f64),
     /// The leaf hit, when it is flat.
     flat_leaf: Option<&'w dyn Shape>,
 }

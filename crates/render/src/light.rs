@@ -54,6 +54,15 @@ pub struct Light {
     pub kind: LightKind,
 }
 
+/// Sample `i`'s longitude on a sphere light before the per-point turn, in turns: a golden-angle
+/// spiral, so that any number of consecutive samples spreads evenly around. The integrator
+/// turns the whole spiral by one random angle per shading point, which takes one `sin_cos` per
+/// point instead of one per sample (with 16 samples, `sin_cos` had been a sixth of the time of
+/// `prismtext text`).
+pub fn spiral_turns(i: u32) -> f64 {
+    (f64::from(i) * 0.618_033_988_749_895).fract()
+}
+
 impl Light {
     /// A light from SFF brightness numbers (a negative channel means no attenuation).
     pub fn new(position: DVec3, brightness: Rgb, kind: LightKind) -> Self {
@@ -89,17 +98,19 @@ impl Light {
     }
 
     /// The `i`-th sample point of the light for jitter values `(ju, jv)` in [0, 1)²
-    /// (stratified: sample `i` keeps to its own cell).
-    pub fn sample_point(&self, i: u32, ju: f64, jv: f64) -> DVec3 {
+    /// (stratified: sample `i` keeps to its own cell). A sphere light uses `ju` for its
+    /// equal-area band and takes the sample's longitude from the caller as `(cos, sin)`
+    /// (see [`spiral_turns`]) instead of `jv`.
+    pub fn sample_point(&self, i: u32, ju: f64, jv: f64, longitude: (f64, f64)) -> DVec3 {
         match self.kind {
             LightKind::Point | LightKind::Spot { .. } => self.position,
             LightKind::Sphere { radius, samples } => {
-                // Stratify the sphere's area in equal-area bands (z) and jittered longitude.
+                // Stratify the sphere's area in equal-area bands (z); the longitude comes with
+                // the call.
                 let n = samples.max(1) as f64;
                 let z = 1.0 - 2.0 * ((i as f64 + ju) / n);
-                let phi = std::f64::consts::TAU * (i as f64 * 0.618_033_988_749_895 + jv).fract();
                 let r = (1.0 - z * z).max(0.0).sqrt();
-                let (sin, cos) = phi.sin_cos();
+                let (cos, sin) = longitude;
                 self.position + DVec3::new(r * cos, r * sin, z) * radius
             }
             LightKind::Planar { u, v, n_u, n_v } => {
@@ -137,6 +148,42 @@ impl Light {
                 }
             }
             _ => 1.0,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Sphere samples lie on the sphere, one per equal-area band, and the turned spiral spreads
+    /// them around: their mean stays near the centre for any turn.
+    #[test]
+    fn sphere_samples_cover_the_sphere_evenly() {
+        let c = DVec3::new(1.0, 2.0, 3.0);
+        let light = Light::new(
+            c,
+            Rgb::ONE,
+            LightKind::Sphere {
+                radius: 2.0,
+                samples: 16,
+            },
+        );
+        for turn in [0.0, 0.13, 0.5, 0.97] {
+            let (ts, tc) = (std::f64::consts::TAU * turn).sin_cos();
+            let mut mean = DVec3::ZERO;
+            for i in 0..16 {
+                let (s, co) = (std::f64::consts::TAU * spiral_turns(i)).sin_cos();
+                let lon = (co * tc - s * ts, s * tc + co * ts);
+                let p = light.sample_point(i, 0.5, 0.0, lon);
+                assert!(((p - c).length() - 2.0).abs() < 1e-12);
+                // Band i: z in [1 - 2 (i + 1) / 16, 1 - 2 i / 16].
+                let z = (p - c).z / 2.0;
+                assert!(z <= 1.0 - 2.0 * i as f64 / 16.0 + 1e-12);
+                assert!(z >= 1.0 - 2.0 * (i + 1) as f64 / 16.0 - 1e-12);
+                mean += (p - c) / 16.0;
+            }
+            assert!(mean.length() < 0.25, "turn {turn}: mean offset {mean:?}");
         }
     }
 }
