@@ -330,7 +330,7 @@ impl<'w> Integrator<'w> {
         }
 
         let mut color = world.ambient * k.diffuse * self.opts.ambient_factor;
-        let at = ShadePoint {
+        let mut at = ShadePoint {
             p: s.p,
             p_err: s.p_err,
             ng,
@@ -355,7 +355,7 @@ impl<'w> Integrator<'w> {
             } else {
                 (0.0, 1.0)
             };
-            let at = ShadePoint { spin, ..at };
+            at.spin = spin;
             let mut sum = Rgb::ZERO;
             // Adaptive: probe samples spread over the light's strata go first. None lit: the
             // light is blocked here. All lit: the other samples are shaded but not traced.
