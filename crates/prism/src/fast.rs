@@ -166,6 +166,32 @@ pub(crate) fn intersect_local<S: Sink>(
                 stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
                 return;
             }
+            // Near the outline at the stretch's start (a shadow ray leaving a side wall): the
+            // winding there is the one certified at the stretch's end minus the crossings
+            // between, when the end can be certified.
+            if b.is_finite() {
+                let back = directed(&line, false, false);
+                let p_b = Point::new(o.x + b * d.x, o.y + b * d.y);
+                let eta_b = 1.5 * grid.eta + 1e-12 * back.g_a.abs();
+                if let Some(w_b) = grid.winding(fig, p_b, &back, eta_b, sink) {
+                    sink.count(|s| s.rays_grid_winding_at_end += 1);
+                    let mut buf = CrossBuf::default();
+                    let mut full = line;
+                    stretch_query(fig, &mut full, &mut buf, sink);
+                    let xs = buf.as_mut_slice();
+                    let w_a = w_b - xs.iter().map(|c| c.sign).sum::<i32>();
+                    sort_by_g(xs);
+                    let caps = Caps {
+                        t_lo,
+                        t_hi,
+                        down,
+                        start_cap,
+                        end_cap,
+                    };
+                    walk_sorted(fig, xs, w_a, k, &caps, &mut emit);
+                    return;
+                }
+            }
             sink.count(|s| s.rays_grid_fallback += 1);
         }
     }
@@ -304,6 +330,46 @@ fn stretch_walk<S: Sink>(
     }
     let xs = buf.as_mut_slice();
     sort_by_g(xs);
+    walk_crossings(fig, xs, w, inside, k, caps, &mut emit);
+}
+
+/// Emits the hits of the stretch from its sorted crossings `xs` (all of them) and the winding
+/// `w` just after its start: the entry cap if inside there, the state flips, the exit cap.
+#[inline]
+fn walk_sorted(
+    fig: &PreparedFigure,
+    xs: &[Crossing],
+    w: i32,
+    k: f64,
+    caps: &Caps,
+    emit: &mut impl FnMut(Hit) -> bool,
+) {
+    let inside = fig.fill_rule().is_inside(w);
+    if inside
+        && caps.start_cap
+        && !emit(Hit {
+            t: caps.t_lo,
+            entering: true,
+            part: cap_parts(caps.down).0,
+        })
+    {
+        return;
+    }
+    walk_crossings(fig, xs, w, inside, k, caps, emit);
+}
+
+/// The state flips of the sorted crossings `xs` from winding `w` (`inside` its state), then
+/// the exit cap if still inside.
+#[inline(always)]
+fn walk_crossings(
+    fig: &PreparedFigure,
+    xs: &[Crossing],
+    mut w: i32,
+    mut inside: bool,
+    k: f64,
+    caps: &Caps,
+    emit: &mut impl FnMut(Hit) -> bool,
+) {
     let mut i = 0;
     while i < xs.len() {
         let (next, hit) = group_flip(fig, xs, i, &mut w, &mut inside, k);

@@ -15,8 +15,11 @@ pub struct FastStats {
     /// Rays whose winding at the start of the needed stretch came from the grid (certified):
     /// only the stretch itself is searched.
     pub rays_grid_winding: u64,
+    /// Rays whose stretch starts too near the outline for the grid but ends where it can
+    /// certify the winding: the start's winding is the end's minus the stretch's crossings.
+    pub rays_grid_winding_at_end: u64,
     /// Rays where the grid could not certify the winding (start point near the outline or in
-    /// a cell without a certified sample): the line method decides.
+    /// a cell without a certified sample, at both ends): the line method decides.
     pub rays_grid_fallback: u64,
     /// Grid cells visited by the stretch walks (cells holding pieces).
     pub grid_cells_visited: u64,
@@ -57,6 +60,7 @@ impl FastStats {
         self.rays_rejected_early += o.rays_rejected_early;
         self.rays_point_projection += o.rays_point_projection;
         self.rays_grid_winding += o.rays_grid_winding;
+        self.rays_grid_winding_at_end += o.rays_grid_winding_at_end;
         self.rays_grid_fallback += o.rays_grid_fallback;
         self.grid_cells_visited += o.grid_cells_visited;
         self.grid_columns_walked += o.grid_columns_walked;

@@ -10,7 +10,9 @@ use common::oracle::{winding, Oracle};
 use common::*;
 use kurbo::Point;
 use prismtext_ppf::{FillRule, Glyph};
-use prismtext_prism::{DVec3, Hit, Placement, PreparedFigure, PrismInstance, Ray};
+use prismtext_prism::{
+    DVec3, FastStats, Hit, HitPart, Placement, PreparedFigure, PrismInstance, Ray,
+};
 
 /// The inside state on the open stretch between consecutive crossings agrees with the oracle
 /// (sampled where the oracle can decide). Returns the number of decided samples.
@@ -172,6 +174,84 @@ fn run_font(
         }
     }
     (rays, decided)
+}
+
+/// Rays leaving a side wall (as shadow and secondary rays do, from a point on the outline):
+/// the same checks, and the count of rays whose start winding came from the stretch's end.
+fn from_the_walls(glyphs: &[Glyph], fill: FillRule, seed: u64) -> (u64, u64) {
+    let mut rng = Rng(seed);
+    let (mut rays, mut stats) = (0u64, FastStats::default());
+    for glyph in glyphs {
+        let fig = Arc::new(PreparedFigure::new(glyph, fill).unwrap());
+        for p in placements() {
+            let inst = PrismInstance::new(fig.clone(), p).unwrap();
+            let b = inst.bounds();
+            if b.is_empty() {
+                continue;
+            }
+            for _ in 0..4 {
+                let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+                let u = rng.unit();
+                let probe = Ray::new(target - u * 10.0, u);
+                let mut hits = Vec::new();
+                inst.intersect_all(&probe, f64::NEG_INFINITY, f64::INFINITY, &mut hits);
+                for h in hits
+                    .iter()
+                    .filter(|h| matches!(h.part, HitPart::Side { .. }))
+                {
+                    let ray = Ray::new(probe.at(h.t), rng.unit());
+                    rays += 1;
+                    let mut all = Vec::new();
+                    inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut all);
+                    // From a point on the wall the first crossing may be the wall itself
+                    // (rounding); the rest must pair up and agree with the oracle.
+                    let mut full = Vec::new();
+                    inst.intersect_all(&ray, f64::NEG_INFINITY, f64::INFINITY, &mut full);
+                    if let Err(e) = watertight(&full) {
+                        panic!("/{}: {e} ray {ray:?}", glyph.name);
+                    }
+                    if let Err(e) = check_states(&inst, glyph, &ray, &full) {
+                        panic!("/{}: {e} ray {ray:?}", glyph.name);
+                    }
+                    let near = inst.intersect_with_stats(&ray, 0.0, f64::INFINITY, &mut stats);
+                    assert_eq!(near, all.first().copied(), "/{} {ray:?}", glyph.name);
+                    assert_eq!(inst.occluded(&ray, 0.0, f64::INFINITY), !all.is_empty());
+                    let tail: Vec<&Hit> = full.iter().filter(|h| h.t > 0.0).collect();
+                    assert_eq!(
+                        tail.len(),
+                        all.len(),
+                        "/{} {ray:?}\n{full:?}\n{all:?}",
+                        glyph.name
+                    );
+                }
+            }
+        }
+    }
+    (rays, stats.rays_grid_winding_at_end)
+}
+
+#[test]
+fn rays_leaving_the_walls_of_a_shipped_font() {
+    let font = shipped_font("DejaVuSansMono.ppf");
+    let (rays, at_end) = from_the_walls(&font.glyphs, FillRule::NonZero, 15);
+    assert!(
+        rays > 1000 && at_end > rays / 4,
+        "{rays} rays, {at_end} from the stretch's end"
+    );
+    println!("{rays} rays from the walls, {at_end} with the winding from the stretch's end");
+}
+
+#[test]
+fn rays_leaving_the_walls_of_legacy_fonts() {
+    for name in TEST_FONTS {
+        let Some(font) = legacy_font(name) else {
+            return;
+        };
+        let (rays, at_end) = from_the_walls(&font.glyphs, FillRule::EvenOdd, 16);
+        println!(
+            "{name}: {rays} rays from the walls, {at_end} with the winding from the stretch's end"
+        );
+    }
 }
 
 /// Converted TrueType glyphs: clockwise outlines (winding -1 inside), non-zero fill, with
