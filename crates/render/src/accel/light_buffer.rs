@@ -260,13 +260,15 @@ impl LightBuffer {
             "the ray must start at the buffer's centre"
         );
         let ids = self.members_along(ray.dir)?;
-        let len2 = ray.dir.length_squared();
+        // Padded: the squared distances round.
+        let len2 = ray.dir.length_squared() * (1.0 + 1e-9);
         let inv = DVec3::ONE / ray.dir;
         let mut near = Nearest::new(ray);
+        // The search limit and its squared distance change only with the best hit.
+        let mut limit = t_max;
+        let mut reach2 = limit * limit * len2;
         for &i in ids {
-            let limit = near.limit(t_max);
-            // Padded: the squared distances round.
-            if self.near2[i as usize] > limit * limit * len2 * (1.0 + 1e-9) {
+            if self.near2[i as usize] > reach2 {
                 break;
             }
             if bounds[i as usize]
@@ -277,6 +279,8 @@ impl LightBuffer {
             }
             if let Some(h) = members[i as usize].intersect(ray, t_min, limit) {
                 near.offer(h);
+                limit = near.limit(t_max);
+                reach2 = limit * limit * len2;
             }
         }
         near.into_hit()
