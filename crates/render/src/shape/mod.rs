@@ -94,8 +94,8 @@ impl<'a> Hit<'a> {
 
     /// Full surface details in world space for the world ray that produced this hit.
     pub fn surface(&self, world_ray: &Ray) -> SurfacePoint {
-        let (mut s, material) = match self.xf {
-            None => (self.leaf.surface(world_ray, self), self.leaf.material()),
+        let s = match self.xf {
+            None => self.leaf.surface(world_ray, self),
             Some(xf) => {
                 let local = xf.inv_ray(world_ray);
                 let s = self.leaf.surface(&local, self);
@@ -106,27 +106,23 @@ impl<'a> Hit<'a> {
                     glam::DMat3::from_cols(lin.x_axis.abs(), lin.y_axis.abs(), lin.z_axis.abs());
                 let p_err = abs_lin * s.p_err
                     + (abs_lin * s.p.abs() + xf.translation.abs()) * robust::gamma(4);
-                (
-                    LocalSurface {
-                        p,
-                        p_err,
-                        ng: xf.normal(s.ng),
-                        ns: xf.normal(s.ns),
-                    },
-                    self.leaf.material(),
-                )
+                LocalSurface {
+                    p,
+                    p_err,
+                    ng: xf.normal(s.ng),
+                    ns: xf.normal(s.ns),
+                }
             }
         };
-        if self.flipped {
-            s.ng = -s.ng;
-            s.ns = -s.ns;
-        }
+        // Straight from the leaf's answer to the result, flipped by a sign factor: a select
+        // made the compiler shuffle all twelve numbers through the stack.
+        let sign = if self.flipped { -1.0 } else { 1.0 };
         SurfacePoint {
             p: s.p,
             p_err: s.p_err,
-            ng: s.ng,
-            ns: s.ns,
-            material,
+            ng: s.ng * sign,
+            ns: s.ns * sign,
+            material: self.leaf.material(),
         }
     }
 }
