@@ -245,12 +245,17 @@ impl Grid {
                 let offsets = if samples { SAMPLE_OFFSETS.len() } else { 0 };
                 for i in 0..offsets {
                     let s = sample_point(lo, cell, ix, iy, i);
-                    if fig
-                        .pieces
-                        .iter()
-                        .zip(&shapes)
-                        .all(|(pc, sh)| far_from_boxed(pc, &sh.ctrl, s, 16.0 * eta))
-                    {
+                    let far =
+                        |k: usize| far_from_boxed(&fig.pieces[k], &shapes[k].ctrl, s, 16.0 * eta);
+                    // A piece within 16 eta of a sample passes through the sample's own cell
+                    // when that disk lies inside the cell (samples sit at least a fifth of a
+                    // cell from its sides): then the cell's list holds every piece to check.
+                    let certified = if 16.0 * eta < 0.2 * cell.x.min(cell.y) {
+                        cell_ids.iter().all(|&k| far(k as usize))
+                    } else {
+                        (0..fig.pieces.len()).all(far)
+                    };
+                    if certified {
                         p.which = i as u32;
                         queries.push(WindingQuery {
                             at: s,
