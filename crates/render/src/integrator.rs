@@ -309,6 +309,9 @@ impl<'w> Integrator<'w> {
         let Some(hit) = &hit else {
             return world.background;
         };
+        // A flat leaf cannot shadow its own surface: shadow rays need not test it. (Asked
+        // first: a call made later, with many numbers live, spills them all around it.)
+        let flat_leaf = (hit.xf.is_none() && hit.leaf.is_flat()).then_some(hit.leaf);
         let s = hit.surface(ray);
         let (Some(mat), Some(k)) = (
             world.materials.get(s.material.0 as usize),
@@ -341,8 +344,7 @@ impl<'w> Integrator<'w> {
             depth,
             seed,
             spin: (0.0, 1.0),
-            // A flat leaf cannot shadow its own surface: shadow rays need not test it.
-            flat_leaf: (hit.xf.is_none() && hit.leaf.is_flat()).then_some(hit.leaf),
+            flat_leaf,
         };
         for (li, light) in world.lights.iter().enumerate() {
             let n = light.sample_count();
