@@ -169,11 +169,16 @@ pub(crate) fn intersect_local<S: Sink>(
             // Near the outline at the stretch's start (a shadow ray leaving a side wall): the
             // winding there is the one certified at the stretch's end minus the crossings
             // between, when the end can be certified.
+            // (The same forward line, as seen from the end: the crossings are classified as
+            // the stretch's own are, which a reversed line would not do at vertices.)
             if b.is_finite() {
-                let back = directed(&line, false, false);
+                let at_b = Line {
+                    g_a: line.g_b,
+                    ..line
+                };
                 let p_b = Point::new(o.x + b * d.x, o.y + b * d.y);
-                let eta_b = 1.5 * grid.eta + 1e-12 * back.g_a.abs();
-                if let Some(w_b) = grid.winding(fig, p_b, &back, eta_b, sink) {
+                let eta_b = 1.5 * grid.eta + 1e-12 * at_b.g_a.abs();
+                if let Some(w_b) = grid.winding(fig, p_b, &at_b, eta_b, sink) {
                     sink.count(|s| s.rays_grid_winding_at_end += 1);
                     let mut buf = CrossBuf::default();
                     let mut full = line;
