@@ -453,7 +453,13 @@ impl<'w> Integrator<'w> {
                 }
                 None => (0.0, 0.0), // (not a sphere light)
             };
-            light.sample_point(i, unit_f64(h), unit_f64(hash64(h)), longitude)
+            // (A sphere light's longitude comes from the spiral: no second jitter value.)
+            let jv = if matches!(light.kind, LightKind::Planar { .. }) {
+                unit_f64(hash64(h))
+            } else {
+                0.0
+            };
+            light.sample_point(i, unit_f64(h), jv, longitude)
         } else {
             light.position
         };
