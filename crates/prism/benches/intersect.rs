@@ -328,7 +328,8 @@ fn bench_kind(c: &mut Criterion, f: &Font, kind: Kind) {
 
 /// `PRISM_BENCH_LOOP=fast|reference`: only loop over one implementation for the first font (or
 /// `PRISM_BENCH_FONT`; `PRISM_BENCH_FRONT` for the front workload, `PRISM_BENCH_PASSES=n` for a
-/// fixed number of passes, for callgrind), print the ray count and exit.
+/// fixed number of passes, for callgrind, `PRISM_BENCH_GLYPH=name` for one glyph), print the ray
+/// count and exit.
 /// `PRISM_BENCH_NO_TIMING`: the summary without timings (statistics only).
 fn profile_loop(which: &str) {
     let name = std::env::var("PRISM_BENCH_FONT").unwrap_or_else(|_| FONTS[0].to_string());
@@ -338,7 +339,10 @@ fn profile_loop(which: &str) {
     } else {
         Kind::Isotropic
     };
-    let ws = workloads(&f, kind);
+    let mut ws = workloads(&f, kind);
+    if let Ok(g) = std::env::var("PRISM_BENCH_GLYPH") {
+        ws.retain(|w| w.name == g);
+    }
     let mut s = Scratch::paper();
     let mut rays = 0usize;
     let passes: Option<u32> = std::env::var("PRISM_BENCH_PASSES")
@@ -357,7 +361,8 @@ fn profile_loop(which: &str) {
             rays += w.rays.len();
         }
     }
-    println!("{which}: {rays} rays");
+    let ns = start.elapsed().as_nanos() as f64 / rays as f64;
+    println!("{which}: {rays} rays, {ns:.1} ns/ray");
 }
 
 fn main() {

@@ -337,38 +337,68 @@ pub(crate) fn piece_crossings<S: Sink, C: CrossingSink>(
     let (q0, q1, q2) = (h1 - h0, h2 - h1, h3 - h2);
     let monotone =
         ((q0 >= 0.0) & (q1 >= 0.0) & (q2 >= 0.0)) | ((q0 <= 0.0) & (q1 <= 0.0) & (q2 <= 0.0));
+    let g_range = (g_min, g_max);
+    if monotone {
+        // The common case: then net != 0 (equal end classes were hull-rejected above), one root.
+        return root(
+            pc,
+            index,
+            &f,
+            (0.0, 1.0),
+            (h0, h3),
+            g_range,
+            line,
+            out,
+            sink,
+        );
+    }
     let mut cuts = [0.0, 1.0, 1.0, 1.0];
     let mut vals = [h0, h3, h3, h3];
     let mut n = 2;
-    if !monotone {
-        sink.count(|s| s.pieces_split_at_critical += 1);
-        let (r, k) = quadratic_roots(q0 - 2.0 * q1 + q2, 2.0 * (q1 - q0), q0);
-        for &s in &r[..k] {
-            if s > cuts[n - 2] && s < 1.0 {
-                cuts[n - 1] = s;
-                vals[n - 1] = f.eval(s);
-                n += 1;
-                cuts[n - 1] = 1.0;
-                vals[n - 1] = h3;
-            }
+    sink.count(|s| s.pieces_split_at_critical += 1);
+    let (r, k) = quadratic_roots(q0 - 2.0 * q1 + q2, 2.0 * (q1 - q0), q0);
+    for &s in &r[..k] {
+        if s > cuts[n - 2] && s < 1.0 {
+            cuts[n - 1] = s;
+            vals[n - 1] = f.eval(s);
+            n += 1;
+            cuts[n - 1] = 1.0;
+            vals[n - 1] = h3;
         }
     }
     let mut acc = 0;
     for k in 0..n - 1 {
         let (fa, fb) = (vals[k], vals[k + 1]);
-        let ca = fa >= 0.0;
-        if ca == (fb >= 0.0) {
-            continue;
+        if (fa >= 0.0) != (fb >= 0.0) {
+            let (lo, hi) = (cuts[k], cuts[k + 1]);
+            acc += root(pc, index, &f, (lo, hi), (fa, fb), g_range, line, out, sink);
         }
-        let (s, iters) = bracketed_root(&f, cuts[k], cuts[k + 1], fa, fb);
-        sink.count(|st| {
-            st.roots += 1;
-            st.solver_iterations += iters as u64;
-        });
-        let g = fmax(g_min, fmin(g_max, line.g(pc.eval(s))));
-        acc += place(g, s, index, if ca { 1 } else { -1 }, line, out);
     }
     acc
+}
+
+/// The crossing of a cubic piece where `h` (`f`) changes class on `[lo, hi]` (end values
+/// `fa`, `fb`), filed by [`place`].
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn root<S: Sink, C: CrossingSink>(
+    pc: &Piece,
+    index: u32,
+    f: &Cubic,
+    (lo, hi): (f64, f64),
+    (fa, fb): (f64, f64),
+    (g_min, g_max): (f64, f64),
+    line: &mut Line,
+    out: &mut C,
+    sink: &mut S,
+) -> i32 {
+    let (s, iters) = bracketed_root(f, lo, hi, fa, fb);
+    sink.count(|st| {
+        st.roots += 1;
+        st.solver_iterations += iters as u64;
+    });
+    let g = fmax(g_min, fmin(g_max, line.g(pc.eval(s))));
+    place(g, s, index, if fa >= 0.0 { 1 } else { -1 }, line, out)
 }
 
 /// Files one crossing: before the stretch it adds to the winding, inside it is recorded.

@@ -161,15 +161,12 @@ fn fmax(a: f64, b: f64) -> f64 {
     }
 }
 
-/// `x` clamped to `[0, hi]` (`hi >= 0`), by selects (`Ord::clamp` is not always inlined).
+/// The cell index `x` (truncated) clamped to `[0, hi]` (`hi >= 0`; NaN gives 0). The conversion
+/// to `u32` saturates at 0 with two instructions fewer than one to `i32`, so only the upper
+/// clamp is left.
 #[inline(always)]
-fn iclamp(x: i32, hi: i32) -> i32 {
-    let x = if x < 0 { 0 } else { x };
-    if x > hi {
-        hi
-    } else {
-        x
-    }
+fn index_clamp(x: f64, hi: i32) -> i32 {
+    (x as u32).min(hi as u32) as i32
 }
 
 /// Sample point offsets within a cell (fractions), tried in order: off the cell's centre so that
@@ -412,7 +409,7 @@ impl Grid {
             return true;
         }
         let last = ax.n_u - 1;
-        let col = |u: f64| iclamp(((u - ax.lo_u) * ax.inv_u) as i32, last);
+        let col = |u: f64| index_clamp((u - ax.lo_u) * ax.inv_u, last);
         let forward = e_u > 0.0;
         let (ca, cb) = (col(ua), col(ub));
         let (c_first, c_last) = ([cb, ca][forward as usize], [ca, cb][forward as usize]);
@@ -436,8 +433,8 @@ impl Grid {
                 let cu0 = fmax(b0 - pad, ua);
                 let cu1 = fmin(b1 + pad, ub);
                 let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
-                let r0 = iclamp(((fmin(va, vb) - pad - ax.lo_v) * ax.inv_v) as i32, last_v);
-                let r1 = iclamp(((fmax(va, vb) + pad - ax.lo_v) * ax.inv_v) as i32, last_v);
+                let r0 = index_clamp((fmin(va, vb) - pad - ax.lo_v) * ax.inv_v, last_v);
+                let r1 = index_clamp((fmax(va, vb) + pad - ax.lo_v) * ax.inv_v, last_v);
                 let mut rows = occ & (u64::MAX >> (63 - r1)) & (u64::MAX << r0);
                 let base = c as u32 * ax.stride_u;
                 while rows != 0 {
