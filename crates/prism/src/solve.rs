@@ -25,12 +25,14 @@ impl Cubic {
         ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
     }
 
-    /// Value and derivative at `s`.
+    /// Value and derivative at `s`, in Estrin's form: the Newton loop is a chain of dependent
+    /// evaluations, and this shortens the chain of each (Horner: 6 dependent operations).
     #[inline]
     pub fn eval_d(&self, s: f64) -> (f64, f64) {
         let c = &self.0;
-        let f = ((c[3] * s + c[2]) * s + c[1]) * s + c[0];
-        let d = (3.0 * c[3] * s + 2.0 * c[2]) * s + c[1];
+        let s2 = s * s;
+        let f = (c[1] * s + c[0]) + (c[3] * s + c[2]) * s2;
+        let d = (2.0 * c[2] * s + c[1]) + 3.0 * c[3] * s2;
         (f, d)
     }
 }
