@@ -25,6 +25,13 @@ impl Cubic {
         ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
     }
 
+    /// Value at `s` in Estrin's form (see [`Cubic::eval_d`]).
+    #[inline]
+    pub fn eval_estrin(&self, s: f64) -> f64 {
+        let c = &self.0;
+        (c[1] * s + c[0]) + (c[3] * s + c[2]) * (s * s)
+    }
+
     /// Value and derivative at `s`, in Estrin's form: the Newton loop is a chain of dependent
     /// evaluations, and this shortens the chain of each (Horner: 6 dependent operations).
     #[inline]

@@ -45,18 +45,6 @@ impl Piece {
     pub fn element_param(&self, s: f64) -> f64 {
         (self.s0 + (self.s1 - self.s0) * s).clamp(0.0, 1.0)
     }
-
-    /// Point at piece parameter `s` (Bernstein form).
-    #[inline]
-    pub fn eval(&self, s: f64) -> Point {
-        if !self.cubic {
-            return self.p[0].lerp(self.p[3], s);
-        }
-        let mt = 1.0 - s;
-        let [p0, p1, p2, p3] = self.p.map(|p| p.to_vec2());
-        (p0 * (mt * mt * mt) + (p1 * (mt * mt * 3.0) + (p2 * (mt * 3.0) + p3 * s) * s) * s)
-            .to_point()
-    }
 }
 
 /// Appends the monotone pieces of one element. Degenerate elements (zero length) give none:

@@ -392,12 +392,16 @@ fn root<S: Sink, C: CrossingSink>(
     out: &mut C,
     sink: &mut S,
 ) -> i32 {
+    // The position along the line as a cubic in s too: its coefficients do not wait for the
+    // root, and its value then costs fewer dependent steps than the point's.
+    let [p0, p1, p2, p3] = pc.p;
+    let pos = Cubic::from_bernstein([line.g(p0), line.g(p1), line.g(p2), line.g(p3)]);
     let (s, iters) = bracketed_root(f, lo, hi, fa, fb);
     sink.count(|st| {
         st.roots += 1;
         st.solver_iterations += iters as u64;
     });
-    let g = fmax(g_min, fmin(g_max, line.g(pc.eval(s))));
+    let g = fmax(g_min, fmin(g_max, pos.eval_estrin(s)));
     place(g, s, index, if fa >= 0.0 { 1 } else { -1 }, line, out)
 }
 
