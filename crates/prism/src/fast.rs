@@ -162,6 +162,7 @@ pub(crate) fn intersect_local<S: Sink>(
                     down,
                     start_cap,
                     end_cap,
+                    lambda: (a * m, b * m),
                 };
                 stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
                 return;
@@ -250,6 +251,9 @@ struct Caps {
     down: bool,
     start_cap: bool,
     end_cap: bool,
+    /// The stretch `(a, b)` in units of the line parameter λ (point `o + λ e`): `(a m, b m)`,
+    /// known early (`g_a / |e|²` would wait for two divisions).
+    lambda: (f64, f64),
 }
 
 /// The walk when the winding `w` at the stretch start `g_a` is known: crossings are only searched
@@ -284,7 +288,7 @@ fn stretch_walk<S: Sink>(
         shrink: if nearest { Shrink::Lower } else { Shrink::Off },
         ..*line
     };
-    stretch_query(fig, &mut run_line, &mut buf, sink);
+    stretch_query(fig, &mut run_line, caps.lambda, &mut buf, sink);
     if nearest && !buf.as_mut_slice().is_empty() {
         let xs = buf.as_mut_slice();
         sort_by_g(xs);
@@ -298,7 +302,7 @@ fn stretch_walk<S: Sink>(
             shrink: Shrink::Off,
             ..*line
         };
-        stretch_query(fig, &mut full, &mut buf, sink);
+        stretch_query(fig, &mut full, caps.lambda, &mut buf, sink);
         w = w_start;
         inside = fill.is_inside(w);
     }
@@ -325,11 +329,17 @@ fn stretch_walk<S: Sink>(
 
 /// Crossings in the stretch by the grid walk, or by the runs for very large figures.
 #[inline]
-fn stretch_query<S: Sink>(fig: &PreparedFigure, line: &mut Line, buf: &mut CrossBuf, sink: &mut S) {
+fn stretch_query<S: Sink>(
+    fig: &PreparedFigure,
+    line: &mut Line,
+    lambda: (f64, f64),
+    buf: &mut CrossBuf,
+    sink: &mut S,
+) {
     let done = fig
         .walk_grid
         .as_ref()
-        .is_some_and(|g| g.stretch_query(fig, line, buf, sink));
+        .is_some_and(|g| g.stretch_query(fig, line, lambda, buf, sink));
     if !done {
         if let Reach::Miss = fig.reach(line) {
             return;

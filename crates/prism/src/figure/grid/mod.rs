@@ -362,13 +362,16 @@ impl Grid {
     /// before `g_a` are dropped: the caller knows the winding there), found by walking the
     /// cells the line's stretch passes through in ray order, each piece tested once. With
     /// `Shrink::Lower` the walk stops once no unvisited cell can hold a crossing before the
-    /// first one found. The line is clipped to the grid (= the pieces' box) here.
+    /// first one found. The line is clipped to the grid (= the pieces' box) here. `lambda` is
+    /// the stretch in units of the line parameter λ (point `o + λ e`), `(g_a, g_b) / |e|²` up to
+    /// rounding.
     /// Returns false (nothing done) when the figure has too many pieces for the visited mask.
     #[inline]
     pub(crate) fn stretch_query<S: Sink, C: CrossingSink>(
         &self,
         fig: &PreparedFigure,
         line: &mut Line,
+        (lambda_a, lambda_b): (f64, f64),
         out: &mut C,
         sink: &mut S,
     ) -> bool {
@@ -391,9 +394,9 @@ impl Grid {
         if g0.partial_cmp(&g1) != Some(std::cmp::Ordering::Less) {
             return true;
         }
-        let inv_ee = 1.0 / ee;
-        // The stretch's u-range (g_b may be +inf), clipped to the grid's.
-        let (u0, u1) = (o_u + e_u * (g0 * inv_ee), o_u + e_u * (g1 * inv_ee));
+        // The stretch's u-range (λ_b may be +inf), clipped to the grid's; from λ (= g / |e|²
+        // up to rounding, which the padding covers), which is ready early.
+        let (u0, u1) = (o_u + e_u * lambda_a, o_u + e_u * lambda_b);
         let ua = fmax(fmin(u0, u1), ax.lo_u) - pad;
         let ub = fmin(fmax(u0, u1), ax.hi_u) + pad;
         if !matches!(
