@@ -94,8 +94,10 @@ pub(crate) fn intersect_local<S: Sink>(
     let (t_lo, t_hi) = if d.z != 0.0 {
         let t0 = -o.z / d.z;
         let t1 = (1.0 - o.z) / d.z;
-        // Ordered without a branch on the (unpredictable) direction; never NaN here.
-        (t0.min(t1), t0.max(t1))
+        // Ordered without a branch on the (unpredictable) direction; never NaN here, so plain
+        // comparisons (one `minsd`/`maxsd` each, not `f64::min`'s NaN handling).
+        let (lo, hi) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
+        (lo, hi)
     } else if o.z > 0.0 && o.z < 1.0 {
         // Parallel to the caps, between them: no cap hits (the infinite ends never match).
         (f64::NEG_INFINITY, f64::INFINITY)
@@ -103,8 +105,10 @@ pub(crate) fn intersect_local<S: Sink>(
         sink.count(|s| s.rays_rejected_early += 1);
         return;
     };
-    let a = t_lo.max(t_min);
-    let b = t_hi.min(t_max);
+    // As `f64::max` / `f64::min` (a NaN bound is ignored), in one instruction each: this is the
+    // start of every later computation.
+    let a = if t_min > t_lo { t_min } else { t_lo };
+    let b = if t_max < t_hi { t_max } else { t_hi };
     if a >= b || a.is_nan() || b.is_nan() || fig.runs.is_empty() {
         sink.count(|s| s.rays_rejected_early += 1);
         return;

@@ -424,6 +424,10 @@ impl Grid {
         let last_v = ax.n_v - 1;
         let ax_occ: &[u64] = &self.occupied[!xdom as usize];
         let mut mask = [0u64; 2];
+        // The padded column and row edges' offsets, folded ahead of the loop (a few ulps of
+        // rounding either way, far inside the padding): fewer dependent steps per column.
+        let (col_lo, col_hi) = (ax.lo_u - pad, ax.lo_u + ax.cell_u + pad);
+        let (row_lo, row_hi) = (ax.lo_v + pad, ax.lo_v - pad);
         let mut c = c_first;
         loop {
             // The column's u-interval (padded) within the stretch, the rows the line covers
@@ -433,11 +437,11 @@ impl Grid {
             let occ = ax_occ[c as usize];
             sink.count(|s| s.grid_columns_walked += 1);
             if occ != 0 {
-                let cu0 = fmax(b0 - pad, ua);
-                let cu1 = fmin(b1 + pad, ub);
+                let cu0 = fmax(col_lo + ax.cell_u * c as f64, ua);
+                let cu1 = fmin(col_hi + ax.cell_u * c as f64, ub);
                 let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
-                let r0 = index_clamp((fmin(va, vb) - pad - ax.lo_v) * ax.inv_v, last_v);
-                let r1 = index_clamp((fmax(va, vb) + pad - ax.lo_v) * ax.inv_v, last_v);
+                let r0 = index_clamp((fmin(va, vb) - row_lo) * ax.inv_v, last_v);
+                let r1 = index_clamp((fmax(va, vb) - row_hi) * ax.inv_v, last_v);
                 let mut rows = occ & (u64::MAX >> (63 - r1)) & (u64::MAX << r0);
                 let base = c as u32 * ax.stride_u;
                 while rows != 0 {
