@@ -5,8 +5,9 @@
 use kurbo::{CubicBez, ParamCurve, Point, Vec2};
 
 use super::{
-    fmax, fmin, sample_point, Axis, Cell, Grid, CELLS_PER_PIECE, ETA_REL, MAX_SIDE, SAMPLE_OFFSETS,
-    START_MASK, SUB, SUB_ONE, SUB_PIECES, SUB_ZERO, UNCERTIFIED, WALK_CELLS_PER_PIECE,
+    fmax, fmin, sample_point, Axis, Cell, Column, Grid, CELLS_PER_PIECE, ETA_REL, MAX_SIDE,
+    SAMPLE_OFFSETS, START_MASK, SUB, SUB_ONE, SUB_PIECES, SUB_ZERO, UNCERTIFIED,
+    WALK_CELLS_PER_PIECE, WALK_PAD,
 };
 use crate::figure::piece::Piece;
 use crate::figure::query::{Crossing, Line, Reach, Shrink};
@@ -346,21 +347,30 @@ impl Grid {
                 stride_v: 1,
             },
         ];
-        // Only the walks read the occupancy masks; the winding grid has none.
+        // Only the walks read the columns; the winding grid has none.
         let (mx, my) = if samples { (0, 0) } else { (nx, ny) };
-        let mut occupied = [vec![0u64; mx], vec![0u64; my]];
+        // The padded u-ranges as the walk used to compute them (`WALK_PAD` eta).
+        let column = |ax: &Axis, c: usize| Column {
+            occupied: 0,
+            lo: (ax.lo_u - WALK_PAD * eta) + ax.cell_u * c as f64,
+            hi: (ax.lo_u + ax.cell_u + WALK_PAD * eta) + ax.cell_u * c as f64,
+        };
+        let mut columns = [
+            (0..mx).map(|c| column(&axes[0], c)).collect::<Vec<_>>(),
+            (0..my).map(|c| column(&axes[1], c)).collect::<Vec<_>>(),
+        ];
         for iy in 0..my {
             for ix in 0..mx {
                 let k = iy * nx + ix;
                 if cells[k + 1].start() > cells[k].start() {
-                    occupied[0][ix] |= 1 << iy;
-                    occupied[1][iy] |= 1 << ix;
+                    columns[0][ix].occupied |= 1 << iy;
+                    columns[1][iy].occupied |= 1 << ix;
                 }
             }
         }
         Some(Grid {
             axes,
-            occupied,
+            columns,
             lo,
             hi,
             cell,

@@ -26,6 +26,9 @@ const ETA_REL: f64 = 1e-6;
 const CELLS_PER_PIECE: usize = 32;
 /// Cells per piece of the walk's grid.
 const WALK_CELLS_PER_PIECE: usize = 4;
+/// The walk's padding of the line's column and row ranges, in units of `eta` (rounding of the
+/// ranges and of the pieces' boxes stays far inside it).
+const WALK_PAD: f64 = 4.0;
 /// Most cells along one axis.
 const MAX_SIDE: usize = 64;
 /// Bits of `Cell::packed` holding the id list start (bits 21..24 hold the sample index, bits
@@ -119,9 +122,21 @@ pub(crate) struct Grid {
     pub(crate) eta: f64,
     /// The walk's view of the grid for x-dominant (`[0]`) and y-dominant (`[1]`) lines.
     axes: [Axis; 2],
-    /// Per column of each view, a bit per row whose cell holds pieces (rows <= 64); empty for
-    /// the winding grid, which is never walked.
-    occupied: [Vec<u64>; 2],
+    /// The columns of each view (see [`Column`]); empty for the winding grid, which is never
+    /// walked.
+    columns: [Vec<Column>; 2],
+}
+
+/// One column of a walk's view of the grid.
+#[derive(Clone, Copy, Debug)]
+struct Column {
+    /// A bit per row whose cell holds pieces (rows <= 64).
+    occupied: u64,
+    /// The column's u-range, padded by the walk's padding: loaded rather than computed from the
+    /// column index (a conversion, a product and a sum) at the start of each column's chain.
+    lo: f64,
+    /// See `lo`.
+    hi: f64,
 }
 
 /// The grid seen from a line's dominant axis u (walked column by column) and the other axis v.
@@ -212,7 +227,8 @@ impl Grid {
         std::mem::size_of::<Self>()
             + self.cells.capacity() * std::mem::size_of::<Cell>()
             + self.ids.capacity() * std::mem::size_of::<u16>()
-            + (self.occupied[0].capacity() + self.occupied[1].capacity()) * 8
+            + (self.columns[0].capacity() + self.columns[1].capacity())
+                * std::mem::size_of::<Column>()
     }
 
     /// The certified winding number at `p` (em), which must be the point at `g = line.g_a` of
@@ -378,7 +394,7 @@ impl Grid {
         if fig.pieces.len() > 128 {
             return false;
         }
-        let pad = 4.0 * self.eta;
+        let pad = WALK_PAD * self.eta;
         // Dominant axis u (e_u is exactly ±1: the direction is scaled so), the other v.
         let xdom = line.e.x.abs() >= line.e.y.abs();
         let ax = &self.axes[!xdom as usize];
@@ -422,11 +438,10 @@ impl Grid {
         let g_scale = fmax(((ua - o_u) * g_per_u).abs(), ((ub - o_u) * g_per_u).abs());
         let pad_g = 1.5 * pad + 1e-12 * fmax(g0.abs(), g_scale);
         let last_v = ax.n_v - 1;
-        let ax_occ: &[u64] = &self.occupied[!xdom as usize];
+        let ax_cols: &[Column] = &self.columns[!xdom as usize];
         let mut mask = [0u64; 2];
-        // The padded column and row edges' offsets, folded ahead of the loop (a few ulps of
-        // rounding either way, far inside the padding): fewer dependent steps per column.
-        let (col_lo, col_hi) = (ax.lo_u - pad, ax.lo_u + ax.cell_u + pad);
+        // The padded row edges' offsets, folded ahead of the loop (a few ulps of rounding either
+        // way, far inside the padding): fewer dependent steps per column.
         let (row_lo, row_hi) = (ax.lo_v + pad, ax.lo_v - pad);
         let mut c = c_first;
         loop {
@@ -434,11 +449,12 @@ impl Grid {
             // there, and of those the ones whose cells hold pieces.
             let b0 = ax.lo_u + ax.cell_u * c as f64;
             let b1 = b0 + ax.cell_u;
-            let occ = ax_occ[c as usize];
+            let column = ax_cols[c as usize];
+            let occ = column.occupied;
             sink.count(|s| s.grid_columns_walked += 1);
             if occ != 0 {
-                let cu0 = fmax(col_lo + ax.cell_u * c as f64, ua);
-                let cu1 = fmin(col_hi + ax.cell_u * c as f64, ub);
+                let cu0 = fmax(column.lo, ua);
+                let cu1 = fmin(column.hi, ub);
                 let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
                 let r0 = index_clamp((fmin(va, vb) - row_lo) * ax.inv_v, last_v);
                 let r1 = index_clamp((fmax(va, vb) - row_hi) * ax.inv_v, last_v);
