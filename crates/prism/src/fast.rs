@@ -94,8 +94,10 @@ pub(crate) fn intersect_local<S: Sink>(
     let (t_lo, t_hi) = if d.z != 0.0 {
         let t0 = -o.z / d.z;
         let t1 = (1.0 - o.z) / d.z;
-        // Ordered without a branch on the (unpredictable) direction; never NaN here.
-        (t0.min(t1), t0.max(t1))
+        // Ordered without a branch on the (unpredictable) direction; never NaN here, so plain
+        // comparisons (one `minsd`/`maxsd` each, not `f64::min`'s NaN handling).
+        let (lo, hi) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
+        (lo, hi)
     } else if o.z > 0.0 && o.z < 1.0 {
         // Parallel to the caps, between them: no cap hits (the infinite ends never match).
         (f64::NEG_INFINITY, f64::INFINITY)
@@ -103,8 +105,10 @@ pub(crate) fn intersect_local<S: Sink>(
         sink.count(|s| s.rays_rejected_early += 1);
         return;
     };
-    let a = t_lo.max(t_min);
-    let b = t_hi.min(t_max);
+    // As `f64::max` / `f64::min` (a NaN bound is ignored), in one instruction each: this is the
+    // start of every later computation.
+    let a = if t_min > t_lo { t_min } else { t_lo };
+    let b = if t_max < t_hi { t_max } else { t_hi };
     if a >= b || a.is_nan() || b.is_nan() || fig.runs.is_empty() {
         sink.count(|s| s.rays_rejected_early += 1);
         return;
@@ -162,6 +166,7 @@ pub(crate) fn intersect_local<S: Sink>(
                     down,
                     start_cap,
                     end_cap,
+                    lambda: (a * m, b * m),
                 };
                 stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
                 return;
@@ -182,7 +187,7 @@ pub(crate) fn intersect_local<S: Sink>(
                     sink.count(|s| s.rays_grid_winding_at_end += 1);
                     let mut buf = CrossBuf::default();
                     let mut full = line;
-                    stretch_query(fig, &mut full, &mut buf, sink);
+                    stretch_query(fig, &mut full, (a * m, b * m), &mut buf, sink);
                     let xs = buf.as_mut_slice();
                     let w_a = w_b - xs.iter().map(|c| c.sign).sum::<i32>();
                     sort_by_g(xs);
@@ -192,6 +197,7 @@ pub(crate) fn intersect_local<S: Sink>(
                         down,
                         start_cap,
                         end_cap,
+                        lambda: (a * m, b * m),
                     };
                     walk_sorted(fig, xs, w_a, k, &caps, &mut emit);
                     return;
@@ -281,6 +287,9 @@ struct Caps {
     down: bool,
     start_cap: bool,
     end_cap: bool,
+    /// The stretch `(a, b)` in units of the line parameter λ (point `o + λ e`): `(a m, b m)`,
+    /// known early (`g_a / |e|²` would wait for two divisions).
+    lambda: (f64, f64),
 }
 
 /// The walk when the winding `w` at the stretch start `g_a` is known: crossings are only searched
@@ -315,7 +324,7 @@ fn stretch_walk<S: Sink>(
         shrink: if nearest { Shrink::Lower } else { Shrink::Off },
         ..*line
     };
-    stretch_query(fig, &mut run_line, &mut buf, sink);
+    stretch_query(fig, &mut run_line, caps.lambda, &mut buf, sink);
     if nearest && !buf.as_mut_slice().is_empty() {
         let xs = buf.as_mut_slice();
         sort_by_g(xs);
@@ -329,7 +338,7 @@ fn stretch_walk<S: Sink>(
             shrink: Shrink::Off,
             ..*line
         };
-        stretch_query(fig, &mut full, &mut buf, sink);
+        stretch_query(fig, &mut full, caps.lambda, &mut buf, sink);
         w = w_start;
         inside = fill.is_inside(w);
     }
@@ -396,11 +405,17 @@ fn walk_crossings(
 
 /// Crossings in the stretch by the grid walk, or by the runs for very large figures.
 #[inline]
-fn stretch_query<S: Sink>(fig: &PreparedFigure, line: &mut Line, buf: &mut CrossBuf, sink: &mut S) {
+fn stretch_query<S: Sink>(
+    fig: &PreparedFigure,
+    line: &mut Line,
+    lambda: (f64, f64),
+    buf: &mut CrossBuf,
+    sink: &mut S,
+) {
     let done = fig
         .walk_grid
         .as_ref()
-        .is_some_and(|g| g.stretch_query(fig, line, buf, sink));
+        .is_some_and(|g| g.stretch_query(fig, line, lambda, buf, sink));
     if !done {
         if let Reach::Miss = fig.reach(line) {
             return;

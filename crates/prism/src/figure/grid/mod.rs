@@ -26,6 +26,9 @@ const ETA_REL: f64 = 1e-6;
 const CELLS_PER_PIECE: usize = 32;
 /// Cells per piece of the walk's grid.
 const WALK_CELLS_PER_PIECE: usize = 4;
+/// The walk's padding of the line's column and row ranges, in units of `eta` (rounding of the
+/// ranges and of the pieces' boxes stays far inside it).
+const WALK_PAD: f64 = 4.0;
 /// Most cells along one axis.
 const MAX_SIDE: usize = 64;
 /// Bits of `Cell::packed` holding the id list start (bits 21..24 hold the sample index, bits
@@ -129,9 +132,21 @@ pub(crate) struct Grid {
     pub(crate) eta: f64,
     /// The walk's view of the grid for x-dominant (`[0]`) and y-dominant (`[1]`) lines.
     axes: [Axis; 2],
-    /// Per column of each view, a bit per row whose cell holds pieces (rows <= 64); empty for
-    /// the winding grid, which is never walked.
-    occupied: [Vec<u64>; 2],
+    /// The columns of each view (see [`Column`]); empty for the winding grid, which is never
+    /// walked.
+    columns: [Vec<Column>; 2],
+}
+
+/// One column of a walk's view of the grid.
+#[derive(Clone, Copy, Debug)]
+struct Column {
+    /// A bit per row whose cell holds pieces (rows <= 64).
+    occupied: u64,
+    /// The column's u-range, padded by the walk's padding: loaded rather than computed from the
+    /// column index (a conversion, a product and a sum) at the start of each column's chain.
+    lo: f64,
+    /// See `lo`.
+    hi: f64,
 }
 
 /// The grid seen from a line's dominant axis u (walked column by column) and the other axis v.
@@ -171,15 +186,12 @@ fn fmax(a: f64, b: f64) -> f64 {
     }
 }
 
-/// `x` clamped to `[0, hi]` (`hi >= 0`), by selects (`Ord::clamp` is not always inlined).
+/// The cell index `x` (truncated) clamped to `[0, hi]` (`hi >= 0`; NaN gives 0). The conversion
+/// to `u32` saturates at 0 with two instructions fewer than one to `i32`, so only the upper
+/// clamp is left.
 #[inline(always)]
-fn iclamp(x: i32, hi: i32) -> i32 {
-    let x = if x < 0 { 0 } else { x };
-    if x > hi {
-        hi
-    } else {
-        x
-    }
+fn index_clamp(x: f64, hi: i32) -> i32 {
+    (x as u32).min(hi as u32) as i32
 }
 
 /// Sample point offsets within a cell (fractions), tried in order: off the cell's centre so that
@@ -225,7 +237,8 @@ impl Grid {
         std::mem::size_of::<Self>()
             + self.cells.capacity() * std::mem::size_of::<Cell>()
             + self.ids.capacity() * std::mem::size_of::<u16>()
-            + (self.occupied[0].capacity() + self.occupied[1].capacity()) * 8
+            + (self.columns[0].capacity() + self.columns[1].capacity())
+                * std::mem::size_of::<Column>()
     }
 
     /// The certified winding number at `p` (em), which must be the point at `g = line.g_a` of
@@ -375,20 +388,23 @@ impl Grid {
     /// before `g_a` are dropped: the caller knows the winding there), found by walking the
     /// cells the line's stretch passes through in ray order, each piece tested once. With
     /// `Shrink::Lower` the walk stops once no unvisited cell can hold a crossing before the
-    /// first one found. The line is clipped to the grid (= the pieces' box) here.
+    /// first one found. The line is clipped to the grid (= the pieces' box) here. `lambda` is
+    /// the stretch in units of the line parameter λ (point `o + λ e`), `(g_a, g_b) / |e|²` up to
+    /// rounding.
     /// Returns false (nothing done) when the figure has too many pieces for the visited mask.
     #[inline]
     pub(crate) fn stretch_query<S: Sink, C: CrossingSink>(
         &self,
         fig: &PreparedFigure,
         line: &mut Line,
+        (lambda_a, lambda_b): (f64, f64),
         out: &mut C,
         sink: &mut S,
     ) -> bool {
         if fig.pieces.len() > 128 {
             return false;
         }
-        let pad = 4.0 * self.eta;
+        let pad = WALK_PAD * self.eta;
         // Dominant axis u (e_u is exactly ±1: the direction is scaled so), the other v.
         let xdom = line.e.x.abs() >= line.e.y.abs();
         let ax = &self.axes[!xdom as usize];
@@ -404,9 +420,9 @@ impl Grid {
         if g0.partial_cmp(&g1) != Some(std::cmp::Ordering::Less) {
             return true;
         }
-        let inv_ee = 1.0 / ee;
-        // The stretch's u-range (g_b may be +inf), clipped to the grid's.
-        let (u0, u1) = (o_u + e_u * (g0 * inv_ee), o_u + e_u * (g1 * inv_ee));
+        // The stretch's u-range (λ_b may be +inf), clipped to the grid's; from λ (= g / |e|²
+        // up to rounding, which the padding covers), which is ready early.
+        let (u0, u1) = (o_u + e_u * lambda_a, o_u + e_u * lambda_b);
         let ua = fmax(fmin(u0, u1), ax.lo_u) - pad;
         let ub = fmin(fmax(u0, u1), ax.hi_u) + pad;
         if !matches!(
@@ -422,7 +438,7 @@ impl Grid {
             return true;
         }
         let last = ax.n_u - 1;
-        let col = |u: f64| iclamp(((u - ax.lo_u) * ax.inv_u) as i32, last);
+        let col = |u: f64| index_clamp((u - ax.lo_u) * ax.inv_u, last);
         let forward = e_u > 0.0;
         let (ca, cb) = (col(ua), col(ub));
         let (c_first, c_last) = ([cb, ca][forward as usize], [ca, cb][forward as usize]);
@@ -432,22 +448,26 @@ impl Grid {
         let g_scale = fmax(((ua - o_u) * g_per_u).abs(), ((ub - o_u) * g_per_u).abs());
         let pad_g = 1.5 * pad + 1e-12 * fmax(g0.abs(), g_scale);
         let last_v = ax.n_v - 1;
-        let ax_occ: &[u64] = &self.occupied[!xdom as usize];
+        let ax_cols: &[Column] = &self.columns[!xdom as usize];
         let mut mask = [0u64; 2];
+        // The padded row edges' offsets, folded ahead of the loop (a few ulps of rounding either
+        // way, far inside the padding): fewer dependent steps per column.
+        let (row_lo, row_hi) = (ax.lo_v + pad, ax.lo_v - pad);
         let mut c = c_first;
         loop {
             // The column's u-interval (padded) within the stretch, the rows the line covers
             // there, and of those the ones whose cells hold pieces.
             let b0 = ax.lo_u + ax.cell_u * c as f64;
             let b1 = b0 + ax.cell_u;
-            let occ = ax_occ[c as usize];
+            let column = ax_cols[c as usize];
+            let occ = column.occupied;
             sink.count(|s| s.grid_columns_walked += 1);
             if occ != 0 {
-                let cu0 = fmax(b0 - pad, ua);
-                let cu1 = fmin(b1 + pad, ub);
+                let cu0 = fmax(column.lo, ua);
+                let cu1 = fmin(column.hi, ub);
                 let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
-                let r0 = iclamp(((fmin(va, vb) - pad - ax.lo_v) * ax.inv_v) as i32, last_v);
-                let r1 = iclamp(((fmax(va, vb) + pad - ax.lo_v) * ax.inv_v) as i32, last_v);
+                let r0 = index_clamp((fmin(va, vb) - row_lo) * ax.inv_v, last_v);
+                let r1 = index_clamp((fmax(va, vb) - row_hi) * ax.inv_v, last_v);
                 let mut rows = occ & (u64::MAX >> (63 - r1)) & (u64::MAX << r0);
                 let base = c as u32 * ax.stride_u;
                 while rows != 0 {
