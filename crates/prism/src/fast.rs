@@ -158,16 +158,16 @@ pub(crate) fn intersect_local<S: Sink>(
         if let Some(grid) = &fig.grid {
             let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);
             let eta_g = 1.5 * grid.eta + 1e-12 * line.g_a.abs();
+            let caps = Caps {
+                t_lo,
+                t_hi,
+                down,
+                start_cap,
+                end_cap,
+                lambda: (a * m, b * m),
+            };
             if let Some(w) = grid.winding(fig, p_a, &line, eta_g, sink) {
                 sink.count(|s| s.rays_grid_winding += 1);
-                let caps = Caps {
-                    t_lo,
-                    t_hi,
-                    down,
-                    start_cap,
-                    end_cap,
-                    lambda: (a * m, b * m),
-                };
                 stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
                 return;
             }
@@ -187,18 +187,10 @@ pub(crate) fn intersect_local<S: Sink>(
                     sink.count(|s| s.rays_grid_winding_at_end += 1);
                     let mut buf = CrossBuf::default();
                     let mut full = line;
-                    stretch_query(fig, &mut full, (a * m, b * m), &mut buf, sink);
+                    stretch_query(fig, &mut full, caps.lambda, &mut buf, sink);
                     let xs = buf.as_mut_slice();
                     let w_a = w_b - xs.iter().map(|c| c.sign).sum::<i32>();
                     sort_by_g(xs);
-                    let caps = Caps {
-                        t_lo,
-                        t_hi,
-                        down,
-                        start_cap,
-                        end_cap,
-                        lambda: (a * m, b * m),
-                    };
                     walk_sorted(fig, xs, w_a, k, &caps, &mut emit);
                     return;
                 }
@@ -308,14 +300,7 @@ fn stretch_walk<S: Sink>(
 ) {
     let fill = fig.fill_rule();
     let mut inside = fill.is_inside(w);
-    if inside
-        && caps.start_cap
-        && !emit(Hit {
-            t: caps.t_lo,
-            entering: true,
-            part: cap_parts(caps.down).0,
-        })
-    {
+    if !entry_cap(caps, inside, &mut emit) {
         return;
     }
     let w_start = w;
@@ -359,17 +344,22 @@ fn walk_sorted(
     emit: &mut impl FnMut(Hit) -> bool,
 ) {
     let inside = fig.fill_rule().is_inside(w);
-    if inside
+    if entry_cap(caps, inside, emit) {
+        walk_crossings(fig, xs, w, inside, k, caps, emit);
+    }
+}
+
+/// Emits the entry cap's hit when the ray is inside at the stretch's start; false when `emit`
+/// asked to stop there.
+#[inline(always)]
+fn entry_cap(caps: &Caps, inside: bool, emit: &mut impl FnMut(Hit) -> bool) -> bool {
+    !(inside
         && caps.start_cap
         && !emit(Hit {
             t: caps.t_lo,
             entering: true,
             part: cap_parts(caps.down).0,
-        })
-    {
-        return;
-    }
-    walk_crossings(fig, xs, w, inside, k, caps, emit);
+        }))
 }
 
 /// The state flips of the sorted crossings `xs` from winding `w` (`inside` its state), then

@@ -49,6 +49,25 @@ pub fn check_states(
     Ok(decided)
 }
 
+/// Every crossing of the whole line, after checking that they pair up and agree with the
+/// oracle (panics naming the font, glyph and ray otherwise); and the oracle-decided states.
+fn checked_crossings(
+    name: &str,
+    inst: &PrismInstance,
+    glyph: &Glyph,
+    ray: &Ray,
+) -> (Vec<Hit>, u32) {
+    let mut all = Vec::new();
+    inst.intersect_all(ray, f64::NEG_INFINITY, f64::INFINITY, &mut all);
+    if let Err(e) = watertight(&all) {
+        panic!("{name} /{}: {e} ray {ray:?}", glyph.name);
+    }
+    match check_states(inst, glyph, ray, &all) {
+        Ok(n) => (all, n),
+        Err(e) => panic!("{name} /{}: {e} ray {ray:?}", glyph.name),
+    }
+}
+
 fn placements() -> [Placement; 3] {
     let sheared = Placement {
         origin: DVec3::new(-2.0, 1.0, 0.5),
@@ -101,15 +120,8 @@ fn run_font(
                     }
                     let ray = Ray::new(target, dir);
                     rays += 1;
-                    let mut all = Vec::new();
-                    inst.intersect_all(&ray, f64::NEG_INFINITY, f64::INFINITY, &mut all);
-                    if let Err(e) = watertight(&all) {
-                        panic!("{name} /{}: {e} ray {ray:?}", glyph.name);
-                    }
-                    match check_states(&inst, glyph, &ray, &all) {
-                        Ok(n) => decided += n as u64,
-                        Err(e) => panic!("{name} /{}: {e} ray {ray:?}", glyph.name),
-                    }
+                    let (all, n) = checked_crossings(name, &inst, glyph, &ray);
+                    decided += n as u64;
                     // Same crossings when the range starts at the origin.
                     let mut fwd = Vec::new();
                     inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut fwd);
@@ -205,14 +217,7 @@ fn from_the_walls(glyphs: &[Glyph], fill: FillRule, seed: u64) -> (u64, u64) {
                     inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut all);
                     // From a point on the wall the first crossing may be the wall itself
                     // (rounding); the rest must pair up and agree with the oracle.
-                    let mut full = Vec::new();
-                    inst.intersect_all(&ray, f64::NEG_INFINITY, f64::INFINITY, &mut full);
-                    if let Err(e) = watertight(&full) {
-                        panic!("/{}: {e} ray {ray:?}", glyph.name);
-                    }
-                    if let Err(e) = check_states(&inst, glyph, &ray, &full) {
-                        panic!("/{}: {e} ray {ray:?}", glyph.name);
-                    }
+                    let (full, _) = checked_crossings("", &inst, glyph, &ray);
                     let near = inst.intersect_with_stats(&ray, 0.0, f64::INFINITY, &mut stats);
                     assert_eq!(near, all.first().copied(), "/{} {ray:?}", glyph.name);
                     assert_eq!(inst.occluded(&ray, 0.0, f64::INFINITY), !all.is_empty());
