@@ -41,6 +41,8 @@ pub struct LightBuffer {
     position: DVec3,
     /// Cells along each face edge.
     n: usize,
+    /// `n / 2` (face coordinate `u` maps to cell `(u + 1) n / 2`).
+    half: f64,
     /// Cell `(face, i, j)` lists `ids[start[k] .. start[k + 1]]`, `k = (face n + j) n + i`,
     /// nearest member (by box distance from the light) first.
     start: Vec<u32>,
@@ -161,6 +163,7 @@ impl LightBuffer {
         LightBuffer {
             position,
             n,
+            half: 0.5 * n as f64,
             start,
             ids,
             near2,
@@ -192,9 +195,8 @@ impl LightBuffer {
             return None;
         }
         let face = 2 * a + usize::from(za < 0.0);
-        let n = self.n;
+        let (n, half) = (self.n, self.half);
         // (c / z + 1) n / 2 with one division.
-        let half = 0.5 * n as f64;
         let scale = half / z;
         let cell = |c: f64| cell_index(c * scale + half, n);
         let k = (face * n + cell(vc)) * n + cell(ub);
