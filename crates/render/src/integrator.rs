@@ -343,7 +343,7 @@ impl<'w> Integrator<'w> {
             has_spec: k.specular.max_element() > 0.0,
             depth,
             seed,
-            spin: (0.0, 1.0),
+            spin: (1.0, 0.0),
             flat_leaf,
         };
         for (li, light) in world.lights.iter().enumerate() {
@@ -353,9 +353,10 @@ impl<'w> Integrator<'w> {
                 let h = hash64(
                     seed ^ hash64(((depth as u64) << 48) ^ ((li as u64) << 32) ^ 0x5350_494e),
                 );
-                (std::f64::consts::TAU * unit_f64(h)).sin_cos()
+                let (sin, cos) = (std::f64::consts::TAU * unit_f64(h)).sin_cos();
+                (cos, sin)
             } else {
-                (0.0, 1.0)
+                (1.0, 0.0)
             };
             at.spin = spin;
             let mut sum = Rgb::ZERO;
@@ -448,7 +449,7 @@ impl<'w> Integrator<'w> {
             );
             let longitude = match self.spiral.get(i as usize) {
                 Some(&(c, s)) => {
-                    let (ss, cs) = at.spin;
+                    let (cs, ss) = at.spin;
                     (c * cs - s * ss, s * cs + c * ss)
                 }
                 None => (0.0, 0.0), // (not a sphere light)
@@ -540,7 +541,7 @@ struct ShadePoint<'k, 'w> {
     has_spec: bool,
     depth: u32,
     seed: u64,
-    /// `(sin, cos)` of the turn of the current sphere light's sample spiral.
+    /// `(cos, sin)` of the turn of the current sphere light's sample spiral.
     spin: (f64, f64),
     /// The leaf hit, when it is flat.
     flat_leaf: Option<&'w dyn Shape>,
