@@ -91,17 +91,7 @@ pub(crate) fn intersect_local<S: Sink>(
     // Step 1: the cap planes w = 0 and w = 1.
     // `down`: the ray enters through the top cap (w = 1) and leaves through the base.
     let down = d.z < 0.0;
-    let (t_lo, t_hi) = if d.z != 0.0 {
-        let t0 = -o.z / d.z;
-        let t1 = (1.0 - o.z) / d.z;
-        // Ordered without a branch on the (unpredictable) direction; never NaN here, so plain
-        // comparisons (one `minsd`/`maxsd` each, not `f64::min`'s NaN handling).
-        let (lo, hi) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
-        (lo, hi)
-    } else if o.z > 0.0 && o.z < 1.0 {
-        // Parallel to the caps, between them: no cap hits (the infinite ends never match).
-        (f64::NEG_INFINITY, f64::INFINITY)
-    } else {
+    let Some((t_lo, t_hi)) = cap_slab(o.z, d.z) else {
         sink.count(|s| s.rays_rejected_early += 1);
         return;
     };
@@ -258,6 +248,25 @@ pub(crate) fn intersect_local<S: Sink>(
             entering: false,
             part: hi_part,
         });
+    }
+}
+
+/// The ray's parameter range between the cap planes `w = 0` and `w = 1` (ordered), from its
+/// origin's and direction's `w`; `None` for a ray parallel to the caps outside them. A ray
+/// parallel to them between them gets the whole line (its infinite ends never match a cap).
+#[inline(always)]
+fn cap_slab(o_z: f64, d_z: f64) -> Option<(f64, f64)> {
+    if d_z != 0.0 {
+        let t0 = -o_z / d_z;
+        let t1 = (1.0 - o_z) / d_z;
+        // Ordered without a branch on the (unpredictable) direction; never NaN for finite
+        // input, so plain comparisons (one `minsd`/`maxsd` each, not `f64::min`'s NaN
+        // handling).
+        Some(if t0 < t1 { (t0, t1) } else { (t1, t0) })
+    } else if o_z > 0.0 && o_z < 1.0 {
+        Some((f64::NEG_INFINITY, f64::INFINITY))
+    } else {
+        None
     }
 }
 
@@ -504,12 +513,9 @@ pub(crate) fn occluded_local(
 ) -> bool {
     let (o, d) = (local.origin, local.dir);
     if let Some(grid) = &fig.grid {
-        if d.z != 0.0 {
-            let t0 = -o.z / d.z;
-            let t1 = (1.0 - o.z) / d.z;
-            let (t_lo, t_hi) = (t0.min(t1), t0.max(t1));
+        if let Some((t_lo, t_hi)) = cap_slab(o.z, d.z) {
             // The ray's start (at t_min) or end (at t_max) strictly outside the slab, so
-            // outside the solid.
+            // outside the solid (never for a ray parallel to the caps: its slab is the line).
             let ends_outside = t_lo > t_min || t_hi < t_max;
             let (a, b) = (t_lo.max(t_min), t_hi.min(t_max));
             if ends_outside && a < b {

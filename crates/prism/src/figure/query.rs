@@ -49,7 +49,7 @@ pub(crate) struct Line {
 
 /// Minimum of two numbers that are never NaN here (plain compare: cheaper than `f64::min`).
 #[inline(always)]
-fn fmin(a: f64, b: f64) -> f64 {
+pub(crate) fn fmin(a: f64, b: f64) -> f64 {
     if a < b {
         a
     } else {
@@ -59,7 +59,7 @@ fn fmin(a: f64, b: f64) -> f64 {
 
 /// Maximum of two numbers that are never NaN here.
 #[inline(always)]
-fn fmax(a: f64, b: f64) -> f64 {
+pub(crate) fn fmax(a: f64, b: f64) -> f64 {
     if a > b {
         a
     } else {

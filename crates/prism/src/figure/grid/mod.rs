@@ -14,7 +14,7 @@
 use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
 
-use super::query::{piece_crossings, piece_step, Crossing, CrossingSink, Line, Shrink};
+use super::query::{fmax, fmin, piece_crossings, piece_step, Crossing, CrossingSink, Line, Shrink};
 use super::PreparedFigure;
 use crate::stats::Sink;
 
@@ -164,26 +164,6 @@ struct Axis {
     /// Cell index steps per column and per row.
     stride_u: u32,
     stride_v: u32,
-}
-
-/// Minimum of two numbers that are never NaN here.
-#[inline(always)]
-fn fmin(a: f64, b: f64) -> f64 {
-    if a < b {
-        a
-    } else {
-        b
-    }
-}
-
-/// Maximum of two numbers that are never NaN here.
-#[inline(always)]
-fn fmax(a: f64, b: f64) -> f64 {
-    if a > b {
-        a
-    } else {
-        b
-    }
 }
 
 /// The cell index `x` (truncated) clamped to `[0, hi]` (`hi >= 0`; NaN gives 0). The conversion
