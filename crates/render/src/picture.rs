@@ -77,16 +77,23 @@ impl Picture {
     pub fn to_rgb8(&self, enc: Encoding) -> Vec<u8> {
         let mut out = Vec::with_capacity(self.pixels.len() * 3);
         match enc {
-            // `x + 0.5` truncated is `x.round()` for 0 <= x <= 256 (the addition is exact
-            // there), without the libm call `round` is on baseline x86-64; the saturating cast
-            // sends NaN and negatives to 0, and `min` clamps the top: no branch per value.
-            // (Not in f32: 0.4999999 + 0.5 rounds up to 1 there.)
-            Encoding::Direct => out.extend(
-                self.pixels
-                    .iter()
-                    .flatten()
-                    .map(|&v| ((f64::from(v) * 256.0 + 0.5) as u32).min(255) as u8),
-            ),
+            // Round half up of `256 v`, clamped, exactly, in f32 lanes and without a
+            // conversion instruction (a saturating cast is scalar code): `max` sends NaN to 0;
+            // adding 2^23 to x in [0, 255] rounds it to the nearest integer, ties to even, whose
+            // value is then the low bits of the sum; `x - r` is exact and is 0.5 exactly at the
+            // ties that went down. The loop vectorises (11 instructions per value in f64
+            // before, 13 as a saturating cast).
+            Encoding::Direct => {
+                out.resize(self.pixels.len() * 3, 0);
+                for (o, &v) in out.iter_mut().zip(self.pixels.as_flattened()) {
+                    // (Not `clamp`: it keeps NaN.)
+                    #[allow(clippy::manual_clamp)]
+                    let x = (v * 256.0).max(0.0).min(255.0);
+                    let y = x + 8_388_608.0;
+                    let r = y - 8_388_608.0;
+                    *o = (y.to_bits() as u8).wrapping_add(u8::from(x - r == 0.5));
+                }
+            }
             Encoding::Srgb => out.extend(self.pixels.iter().flatten().map(|&v| {
                 let v = f64::from(v);
                 let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };

@@ -16,9 +16,16 @@
 //! is listed everywhere. Rectangles are padded by far more than the rounding of the
 //! projections.
 //!
-//! Memory per buffer: `6 n²` cell starts (4 bytes each, `n = 4 √members` clamped to 8..=512),
-//! 4 bytes per (cell, member) pair and 8 bytes per member; the members' boxes are shared by all
-//! buffers of a scene (the 2,165-glyph benchmark: about 0.8 MB per buffer).
+//! Each (cell, member) pair also keeps a lower bound on the distance from the centre to any
+//! point of the member's box seen through that cell (a point at depth `z` in direction
+//! `(u, v)` of a face is `z √(1 + u² + v²)` away), and a cell's list is sorted by it: a query
+//! stops at the first member too far away. Per cell this bound is much tighter than the
+//! distance to the box: a wall behind the text is near the eye straight ahead, but not through
+//! the cells looking at the text's edges, and is tried after the glyphs there.
+//!
+//! Memory per buffer: `6 n²` cell starts (4 bytes each, `n = 4 √members` clamped to 8..=512)
+//! and 8 bytes per (cell, member) pair; the members' boxes are shared by all buffers of a
+//! scene (the 2,165-glyph benchmark: about 1 MB per buffer).
 
 use glam::DVec3;
 
@@ -44,12 +51,14 @@ pub struct LightBuffer {
     /// `n / 2` (face coordinate `u` maps to cell `(u + 1) n / 2`).
     half: f64,
     /// Cell `(face, i, j)` lists `ids[start[k] .. start[k + 1]]`, `k = (face n + j) n + i`,
-    /// nearest member (by box distance from the light) first.
+    /// in increasing `near2`.
     start: Vec<u32>,
     ids: Vec<u32>,
-    /// Per member: the squared distance from the light to its box. A shadow ray's segment lies
-    /// within `|origin − light|` of the light, so members at least that far cannot block it.
-    near2: Vec<f64>,
+    /// Per pair: a lower bound on the squared distance from the centre to the points of the
+    /// member's box seen through the cell (rounded down to f32). A shadow ray's segment lies
+    /// within `|origin − light|` of the light, so members at least that far cannot block it; a
+    /// camera ray's hit at `t` is `t |dir|` from the eye.
+    near2: Vec<f32>,
 }
 
 /// The other two axes of a face's major axis.
@@ -75,8 +84,23 @@ impl LightBuffer {
         // Members nearest the light first, so that a query can stop at the first one too far.
         let mut order: Vec<u32> = (0..bounds.len() as u32).collect();
         order.sort_by(|&a, &b| near2[a as usize].total_cmp(&near2[b as usize]));
-        // (cell, member) pairs in that order.
-        let mut pairs: Vec<(u32, u32)> = Vec::new();
+        // (cell, member, squared distance bound) triples in that order.
+        let mut pairs: Vec<(u32, u32, f32)> = Vec::new();
+        // The smallest u² over the face coordinates of cell i (widened far beyond rounding).
+        let u_min2: Vec<f64> = (0..n)
+            .map(|i| {
+                let (a, b) = (
+                    i as f64 * (2.0 / n as f64) - 1.0 - 1e-6,
+                    (i + 1) as f64 * (2.0 / n as f64) - 1.0 + 1e-6,
+                );
+                let u = if a <= 0.0 && b >= 0.0 {
+                    0.0
+                } else {
+                    a.abs().min(b.abs())
+                };
+                u * u
+            })
+            .collect();
         let cell_of = |u: f64| cell_index((u + 1.0) * (0.5 * n as f64), n);
         for &m in &order {
             let b = &bounds[m as usize];
@@ -97,9 +121,9 @@ impl LightBuffer {
                 if z_hi <= 0.0 {
                     continue;
                 }
-                let (i0, i1, j0, j1) = if near == 0.0 || !near.is_finite() {
+                let (i0, i1, j0, j1, z_min) = if near == 0.0 || !near.is_finite() {
                     // The box holds the light (or is unbounded): every direction.
-                    (0, n - 1, 0, n - 1)
+                    (0, n - 1, 0, n - 1, 0.0)
                 } else {
                     // A point seen on this face has |c_b|, |c_c| <= z, so |c| <= sqrt(3) z, and
                     // every point of the box is at least `near` from the light: only its part
@@ -138,28 +162,44 @@ impl LightBuffer {
                         cell_of(u1 + pad_u),
                         cell_of(v0 - pad_v),
                         cell_of(v1 + pad_v),
+                        z_min,
                     )
                 };
+                let near2_box = if near.is_finite() { near * near } else { 0.0 };
+                let z2 = z_min * z_min;
                 for j in j0..=j1 {
-                    for i in i0..=i1 {
-                        pairs.push((((face * n + j) * n + i) as u32, m));
+                    let zv2 = z2 * (1.0 + u_min2[j]);
+                    for (i, &um2) in u_min2.iter().enumerate().take(i1 + 1).skip(i0) {
+                        // Seen through this cell, a box point at depth z >= z_min is
+                        // z √(1 + u² + v²) away; never less than the box's distance either.
+                        let bound = (zv2 + z2 * um2).max(near2_box) * (1.0 - 1e-9);
+                        pairs.push((((face * n + j) * n + i) as u32, m, round_down(bound)));
                     }
                 }
             }
         }
         let mut start = vec![0u32; cells + 1];
-        for &(c, _) in &pairs {
+        for &(c, _, _) in &pairs {
             start[c as usize + 1] += 1;
         }
         for c in 0..cells {
             start[c + 1] += start[c];
         }
-        let mut ids = vec![0u32; pairs.len()];
+        let mut cell_pairs = vec![(0u32, 0f32); pairs.len()];
         let mut next = start.clone();
-        for &(c, m) in &pairs {
-            ids[next[c as usize] as usize] = m;
+        for &(c, m, d2) in &pairs {
+            cell_pairs[next[c as usize] as usize] = (m, d2);
             next[c as usize] += 1;
         }
+        drop(pairs);
+        // Each cell's list by its own bound (stable: ties keep the box-distance order).
+        for c in 0..cells {
+            let list = &mut cell_pairs[start[c] as usize..start[c + 1] as usize];
+            if list.len() > 1 {
+                list.sort_by(|a, b| a.1.total_cmp(&b.1));
+            }
+        }
+        let (ids, near2) = cell_pairs.into_iter().unzip();
         LightBuffer {
             position,
             n,
@@ -170,17 +210,18 @@ impl LightBuffer {
         }
     }
 
-    /// The members whose boxes can be seen from the light in the direction of `p`; `None` at
-    /// the light itself (no direction: every member may block).
+    /// The members whose boxes can be seen from the light in the direction of `p`, each with a
+    /// lower bound on the squared distance of its box's points seen that way, in increasing
+    /// bound; `None` at the light itself (no direction: every member may block).
     #[inline(always)]
-    pub fn members_toward(&self, p: DVec3) -> Option<&[u32]> {
+    pub fn members_toward(&self, p: DVec3) -> Option<(&[u32], &[f32])> {
         self.members_along(p - self.position)
     }
 
-    /// The members whose boxes can be seen from the centre in direction `d`, nearest first;
-    /// `None` for a zero or non-finite direction.
+    /// [`LightBuffer::members_toward`] for direction `d` from the centre; `None` for a zero or
+    /// non-finite direction.
     #[inline(always)]
-    pub fn members_along(&self, d: DVec3) -> Option<&[u32]> {
+    pub fn members_along(&self, d: DVec3) -> Option<(&[u32], &[f32])> {
         let ad = d.abs();
         // Major axis, its component and the other two in `OTHER` order, without indexing.
         let (a, za, ub, vc) = if ad.x >= ad.y && ad.x >= ad.z {
@@ -200,7 +241,8 @@ impl LightBuffer {
         let scale = half / z;
         let cell = |c: f64| cell_index(c * scale + half, n);
         let k = (face * n + cell(vc)) * n + cell(ub);
-        Some(&self.ids[self.start[k] as usize..self.start[k + 1] as usize])
+        let range = self.start[k] as usize..self.start[k + 1] as usize;
+        Some((&self.ids[range.clone()], &self.near2[range]))
     }
 
     /// The leaf of `members` that blocks a shadow ray from `ray.origin` toward this light
@@ -217,25 +259,28 @@ impl LightBuffer {
         t_max: f64,
     ) -> Option<&'a dyn Shape> {
         match self.members_toward(ray.origin) {
-            Some(ids) => {
+            Some((ids, near2)) => {
                 // Padded: the squared distances round.
                 let reach2 = (ray.origin - self.position).length_squared() * (1.0 + 1e-9);
                 let inv = DVec3::ONE / ray.dir;
-                let skipped = |i: u32| {
-                    skip.is_some_and(|s| std::ptr::addr_eq(s, members[i as usize].as_ref()))
-                };
-                ids.iter()
-                    .take_while(|&&i| self.near2[i as usize] < reach2)
-                    .filter(|&&i| !skipped(i))
-                    .filter(|&&i| {
-                        bounds[i as usize]
+                // (A plain loop: as an iterator chain the closures were no longer inlined.)
+                for (&i, &d2) in ids.iter().zip(near2) {
+                    if f64::from(d2) >= reach2 {
+                        break;
+                    }
+                    let m = members[i as usize].as_ref();
+                    if skip.is_some_and(|s| std::ptr::addr_eq(s, m))
+                        || bounds[i as usize]
                             .hit_interval(ray, inv, t_min, t_max)
-                            .is_some()
-                    })
-                    .find_map(|&i| {
-                        let m = members[i as usize].as_ref();
-                        m.occluder(ray, t_min, t_max).blocker(m)
-                    })
+                            .is_none()
+                    {
+                        continue;
+                    }
+                    if let Some(b) = m.occluder(ray, t_min, t_max).blocker(m) {
+                        return Some(b);
+                    }
+                }
+                None
             }
             None => members.iter().find_map(|m| {
                 let m = m.as_ref();
@@ -261,7 +306,7 @@ impl LightBuffer {
             self.starts_here(ray),
             "the ray must start at the buffer's centre"
         );
-        let ids = self.members_along(ray.dir)?;
+        let (ids, near2) = self.members_along(ray.dir)?;
         // Padded: the squared distances round.
         let len2 = ray.dir.length_squared() * (1.0 + 1e-9);
         let inv = DVec3::ONE / ray.dir;
@@ -269,8 +314,8 @@ impl LightBuffer {
         // The search limit and its squared distance change only with the best hit.
         let mut limit = t_max;
         let mut reach2 = limit * limit * len2;
-        for &i in ids {
-            if self.near2[i as usize] > reach2 {
+        for (&i, &d2) in ids.iter().zip(near2) {
+            if f64::from(d2) > reach2 {
                 break;
             }
             if bounds[i as usize]
@@ -295,6 +340,17 @@ impl LightBuffer {
     }
 }
 
+/// The largest f32 not above `x`, for finite `x >= 0` (a positive f32's successor and
+/// predecessor are its bit pattern plus and minus one).
+fn round_down(x: f64) -> f32 {
+    let f = x as f32;
+    if f64::from(f) > x {
+        f32::from_bits(f.to_bits() - 1)
+    } else {
+        f
+    }
+}
+
 /// The cell along a face edge of face coordinate `f = (u + 1) n / 2` (clamped; truncation is
 /// the floor for `f >= 0`, and NaN goes to 0).
 #[inline(always)]
@@ -314,22 +370,23 @@ mod tests {
     use super::*;
     use proptest::prelude::*;
 
-    /// Whether the segment from `p` to `light` meets the box (a plain slab test, padded).
-    fn segment_meets(b: &Aabb, p: DVec3, light: DVec3) -> bool {
-        let d = light - p;
+    /// Where the segment from `a` to `p` first meets the box, as a fraction of the segment (a
+    /// plain slab test, padded); `None` when it misses.
+    fn segment_entry(b: &Aabb, a: DVec3, p: DVec3) -> Option<f64> {
+        let d = p - a;
         let (mut t0, mut t1) = (0.0f64, 1.0f64);
         for k in 0..3 {
             if d[k] == 0.0 {
-                if p[k] < b.min[k] || p[k] > b.max[k] {
-                    return false;
+                if a[k] < b.min[k] || a[k] > b.max[k] {
+                    return None;
                 }
                 continue;
             }
-            let (a, c) = ((b.min[k] - p[k]) / d[k], (b.max[k] - p[k]) / d[k]);
-            t0 = t0.max(a.min(c));
-            t1 = t1.min(a.max(c));
+            let (lo, hi) = ((b.min[k] - a[k]) / d[k], (b.max[k] - a[k]) / d[k]);
+            t0 = t0.max(lo.min(hi));
+            t1 = t1.min(lo.max(hi));
         }
-        t0 <= t1 + 1e-12
+        (t0 <= t1 + 1e-12).then_some(t0.max(0.0))
     }
 
     fn vec3(r: f64) -> impl Strategy<Value = DVec3> {
@@ -355,16 +412,26 @@ mod tests {
             points in prop::collection::vec(vec3(14.0), 1..40),
         ) {
             let lb = LightBuffer::new(light, &bounds);
-            for p in points {
-                let Some(ids) = lb.members_toward(p) else { continue };
-                let reach2 = (p - light).length_squared() * (1.0 + 1e-9);
+            // Also points beyond each box's nearest point to the light: their segments meet
+            // the box at exactly the box's distance, where a bound must still hold.
+            let beyond = bounds.iter().map(|b| light + (light.clamp(b.min, b.max) - light) * 2.0);
+            for p in points.into_iter().chain(beyond) {
+                let Some((ids, near2)) = lb.members_toward(p) else { continue };
+                prop_assert!(near2.windows(2).all(|w| w[0] <= w[1]), "list not sorted");
                 for (m, b) in bounds.iter().enumerate() {
-                    if segment_meets(b, p, light) {
-                        prop_assert!(
-                            ids.contains(&(m as u32)) && lb.near2[m] < reach2,
-                            "box {m} {b:?} blocks {p:?} from {light:?} but is not listed"
-                        );
-                    }
+                    let Some(s0) = segment_entry(b, light, p) else { continue };
+                    // The box's first point on the segment from the light, and its distance.
+                    let d2 = (s0 * (p - light)).length_squared();
+                    let reach2 = (p - light).length_squared() * (1.0 + 1e-9);
+                    let listed = ids.iter().position(|&i| i == m as u32);
+                    prop_assert!(
+                        listed.is_some_and(|k| {
+                            let bound = f64::from(near2[k]);
+                            bound <= d2 * (1.0 + 1e-10) && bound < reach2
+                        }),
+                        "box {m} {b:?} meets the segment from {light:?} to {p:?} at distance² \
+                         {d2} but is not listed with a bound below that ({listed:?})"
+                    );
                 }
             }
         }
@@ -382,14 +449,19 @@ mod tests {
             DVec3::new(0.3, -0.2, -1.0),
             DVec3::new(1.0, 1.0, 1.0),
         ] {
-            assert!(lb.members_toward(light + d * 5.0).unwrap().contains(&1));
+            assert!(lb.members_toward(light + d * 5.0).unwrap().0.contains(&1));
         }
         assert!(lb.members_toward(light).is_none());
         // The far box is only toward itself.
-        assert!(lb.members_toward(DVec3::splat(60.0)).unwrap().contains(&0));
+        assert!(lb
+            .members_toward(DVec3::splat(60.0))
+            .unwrap()
+            .0
+            .contains(&0));
         assert!(!lb
             .members_toward(light - DVec3::splat(5.0))
             .unwrap()
+            .0
             .contains(&0));
     }
 }
