@@ -17,28 +17,78 @@ pub enum Encoding {
     Srgb,
 }
 
-/// A picture of linear (computed) colours, row-major, top row first, stored as f32 (plenty for
-/// 8-bit output, half the memory of f64).
+/// A picture as it is written: 8-bit RGB, row-major, top row first, with the encoding that
+/// turned computed colours into bytes. Colours are encoded as soon as a tile is traced: a
+/// floating-point copy of a 1920x1080 picture would be 25 MB of fresh pages, and on this kind
+/// of machine first-touch page faults cost about 15 ms for that much.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Picture {
     width: u32,
     height: u32,
-    pixels: Vec<[f32; 3]>,
+    encoding: Encoding,
+    rgb: Vec<u8>,
 }
 
-/// An f32 pixel from a colour.
-#[inline]
-pub fn to_pixel(c: Rgb) -> [f32; 3] {
-    [c.x as f32, c.y as f32, c.z as f32]
+impl Encoding {
+    /// The bytes of a computed colour. Values pass through f32 first, as pictures always
+    /// have (they were stored so), so that a value rounds to the same byte in every version.
+    #[inline]
+    pub fn encode(self, c: Rgb) -> [u8; 3] {
+        let v = [c.x as f32, c.y as f32, c.z as f32];
+        match self {
+            Encoding::Direct => v.map(direct_byte),
+            Encoding::Srgb => v.map(srgb_byte),
+        }
+    }
+
+    /// Encodes a row of colours into `out` (3 bytes each).
+    #[inline]
+    pub fn encode_row(self, colours: &[Rgb], out: &mut [u8]) {
+        for (o, &c) in out.chunks_exact_mut(3).zip(colours) {
+            o.copy_from_slice(&self.encode(c));
+        }
+    }
+
+    /// A computed colour that encodes to these bytes (the middle of the range that does, for
+    /// drawing over a picture).
+    pub fn decode(self, b: [u8; 3]) -> Rgb {
+        let d = b.map(|v| match self {
+            Encoding::Direct => f64::from(v) / 256.0,
+            Encoding::Srgb => srgb_decode(f64::from(v) / 255.0),
+        });
+        Rgb::new(d[0], d[1], d[2])
+    }
+}
+
+/// Round half up of `256 v`, clamped to 0..=255, exactly, without a conversion instruction (a
+/// saturating cast is a branchy sequence per value): `max` sends NaN to 0; adding 2^23 to x in
+/// [0, 255] rounds it to the nearest integer, ties to even, whose value is then the low bits of
+/// the sum; `x - r` is exact and is 0.5 exactly at the ties that went down.
+#[inline(always)]
+fn direct_byte(v: f32) -> u8 {
+    // (Not `clamp`: it keeps NaN.)
+    #[allow(clippy::manual_clamp)]
+    let x = (v * 256.0).max(0.0).min(255.0);
+    let y = x + 8_388_608.0;
+    let r = y - 8_388_608.0;
+    (y.to_bits() as u8).wrapping_add(u8::from(x - r == 0.5))
+}
+
+/// A value clamped to [0, 1] (NaN to 0) through the sRGB curve, rounded to 0..=255.
+fn srgb_byte(v: f32) -> u8 {
+    let v = f64::from(v);
+    let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
+    (srgb_encode(v) * 255.0 + 0.5) as u8
 }
 
 impl Picture {
     /// A black picture.
-    pub fn new(width: u32, height: u32) -> Self {
+    pub fn new(width: u32, height: u32, encoding: Encoding) -> Self {
         Picture {
             width,
             height,
-            pixels: vec![[0.0; 3]; width as usize * height as usize],
+            encoding,
+            rgb: vec![0; width as usize * height as usize * 3],
         }
     }
 
@@ -52,59 +102,40 @@ impl Picture {
         self.height
     }
 
-    /// The colour at (x, y).
-    pub fn get(&self, x: u32, y: u32) -> Rgb {
-        let p = self.pixels[y as usize * self.width as usize + x as usize];
-        Rgb::new(p[0] as f64, p[1] as f64, p[2] as f64)
+    /// How colours became bytes.
+    pub fn encoding(&self) -> Encoding {
+        self.encoding
+    }
+
+    /// The bytes at (x, y).
+    pub fn get(&self, x: u32, y: u32) -> [u8; 3] {
+        let i = 3 * (y as usize * self.width as usize + x as usize);
+        [self.rgb[i], self.rgb[i + 1], self.rgb[i + 2]]
+    }
+
+    /// A computed colour that gives the bytes at (x, y) (see [`Encoding::decode`]).
+    pub fn colour(&self, x: u32, y: u32) -> Rgb {
+        self.encoding.decode(self.get(x, y))
     }
 
     /// Sets the colour at (x, y).
     pub fn set(&mut self, x: u32, y: u32, c: Rgb) {
-        self.pixels[y as usize * self.width as usize + x as usize] = to_pixel(c);
-    }
-
-    /// All pixels, row-major.
-    pub fn pixels(&self) -> &[[f32; 3]] {
-        &self.pixels
-    }
-
-    /// All pixels, row-major, for writing.
-    pub fn pixels_mut(&mut self) -> &mut [[f32; 3]] {
-        &mut self.pixels
+        let i = 3 * (y as usize * self.width as usize + x as usize);
+        self.rgb[i..i + 3].copy_from_slice(&self.encoding.encode(c));
     }
 
     /// 8-bit RGB bytes, row-major.
-    pub fn to_rgb8(&self, enc: Encoding) -> Vec<u8> {
-        let mut out = Vec::with_capacity(self.pixels.len() * 3);
-        match enc {
-            // Round half up of `256 v`, clamped, exactly, in f32 lanes and without a
-            // conversion instruction (a saturating cast is scalar code): `max` sends NaN to 0;
-            // adding 2^23 to x in [0, 255] rounds it to the nearest integer, ties to even, whose
-            // value is then the low bits of the sum; `x - r` is exact and is 0.5 exactly at the
-            // ties that went down. The loop vectorises (11 instructions per value in f64
-            // before, 13 as a saturating cast).
-            Encoding::Direct => {
-                out.resize(self.pixels.len() * 3, 0);
-                for (o, &v) in out.iter_mut().zip(self.pixels.as_flattened()) {
-                    // (Not `clamp`: it keeps NaN.)
-                    #[allow(clippy::manual_clamp)]
-                    let x = (v * 256.0).max(0.0).min(255.0);
-                    let y = x + 8_388_608.0;
-                    let r = y - 8_388_608.0;
-                    *o = (y.to_bits() as u8).wrapping_add(u8::from(x - r == 0.5));
-                }
-            }
-            Encoding::Srgb => out.extend(self.pixels.iter().flatten().map(|&v| {
-                let v = f64::from(v);
-                let v = if v.is_nan() { 0.0 } else { v.clamp(0.0, 1.0) };
-                (srgb_encode(v) * 255.0 + 0.5) as u8
-            })),
-        }
-        out
+    pub fn bytes(&self) -> &[u8] {
+        &self.rgb
+    }
+
+    /// 8-bit RGB bytes, row-major, for writing.
+    pub fn bytes_mut(&mut self) -> &mut [u8] {
+        &mut self.rgb
     }
 
     /// Encodes as PNG.
-    pub fn to_png(&self, enc: Encoding) -> Result<Vec<u8>, String> {
+    pub fn to_png(&self) -> Result<Vec<u8>, String> {
         let mut buf = Vec::new();
         // Fast deflate with the Paeth filter on every row: on the 1920x1080 benchmark picture
         // 7.6 ms and 1.08 MB, against 20.7 ms and 1.07 MB for the default per-row adaptive
@@ -116,7 +147,7 @@ impl Picture {
         );
         ::image::ImageEncoder::write_image(
             encoder,
-            &self.to_rgb8(enc),
+            &self.rgb,
             self.width,
             self.height,
             ::image::ExtendedColorType::Rgb8,
@@ -126,25 +157,25 @@ impl Picture {
     }
 
     /// Encodes as binary PPM (P6).
-    pub fn to_ppm(&self, enc: Encoding) -> Vec<u8> {
+    pub fn to_ppm(&self) -> Vec<u8> {
         let mut buf = format!("P6\n{} {}\n255\n", self.width, self.height).into_bytes();
-        buf.extend_from_slice(&self.to_rgb8(enc));
+        buf.extend_from_slice(&self.rgb);
         buf
     }
 
     /// Writes the picture to `path` (format from the extension: `.png` or `.ppm`), through a
     /// temporary file and a rename, so no half-written image is ever left behind.
-    pub fn save(&self, path: &Path, enc: Encoding) -> Result<(), RenderError> {
+    pub fn save(&self, path: &Path) -> Result<(), RenderError> {
         let ext = path
             .extension()
             .map(|e| e.to_string_lossy().to_ascii_lowercase())
             .unwrap_or_default();
         let bytes = match ext.as_str() {
-            "png" => self.to_png(enc).map_err(|message| RenderError::Write {
+            "png" => self.to_png().map_err(|message| RenderError::Write {
                 path: path.to_path_buf(),
                 message,
             })?,
-            "ppm" => self.to_ppm(enc),
+            "ppm" => self.to_ppm(),
             _ => {
                 return Err(RenderError::Format {
                     path: path.to_path_buf(),
@@ -211,26 +242,30 @@ mod tests {
             }
         }
         values.extend([f32::NAN, -0.0, -1.0, f32::INFINITY, f32::MIN_POSITIVE]);
-        let pic = Picture {
-            width: values.len() as u32,
-            height: 1,
-            pixels: values.iter().map(|&v| [v, v, v]).collect(),
-        };
-        let bytes = pic.to_rgb8(Encoding::Direct);
+        let colours: Vec<Rgb> = values.iter().map(|&v| Rgb::splat(f64::from(v))).collect();
+        let mut bytes = vec![0; 3 * colours.len()];
+        Encoding::Direct.encode_row(&colours, &mut bytes);
         for (i, &v) in values.iter().enumerate() {
             assert_eq!(bytes[3 * i], exact(v), "{v:e}");
+            assert_eq!(direct_byte(v), exact(v), "{v:e}");
         }
     }
 
     #[test]
     fn ppm_has_header_and_bytes() {
-        let mut p = Picture::new(2, 1);
+        let mut p = Picture::new(2, 1, Encoding::Direct);
         p.set(1, 0, Rgb::new(1.0, 0.5, 2.0));
-        let b = p.to_ppm(Encoding::Direct);
+        let b = p.to_ppm();
         assert_eq!(&b[..11], b"P6\n2 1\n255\n");
         assert_eq!(&b[11..], &[0, 0, 0, 255, 128, 255]);
-        let mut p = Picture::new(1, 1);
+        let mut p = Picture::new(1, 1, Encoding::Direct);
         p.set(0, 0, Rgb::new(0.196, 0.6, 0.8));
-        assert_eq!(p.to_rgb8(Encoding::Direct), vec![50, 154, 205]);
+        assert_eq!(p.bytes(), &[50, 154, 205]);
+        // Decoding gives a colour that encodes back to the same bytes, in both encodings.
+        for enc in [Encoding::Direct, Encoding::Srgb] {
+            for v in 0..=255u8 {
+                assert_eq!(enc.encode(enc.decode([v, v, v])), [v, v, v], "{enc:?} {v}");
+            }
+        }
     }
 }

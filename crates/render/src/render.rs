@@ -9,7 +9,7 @@ use rayon::prelude::*;
 
 use crate::error::RenderError;
 use crate::integrator::{Integrator, RayStats, TraceOptions, TraceState};
-use crate::picture::Picture;
+use crate::picture::{Encoding, Picture};
 use crate::sampler::{AaOptions, TileSampler};
 use crate::world::World;
 
@@ -28,6 +28,8 @@ pub struct RenderOptions {
     pub threads: usize,
     /// Tile edge, pixels.
     pub tile: u32,
+    /// How computed colours become the picture's bytes.
+    pub encoding: Encoding,
 }
 
 impl RenderOptions {
@@ -40,6 +42,7 @@ impl RenderOptions {
             trace: TraceOptions::default(),
             threads: 0,
             tile: 16,
+            encoding: Encoding::Direct,
         }
     }
 }
@@ -95,13 +98,13 @@ pub fn render(
     let done = AtomicUsize::new(0);
     let cpu0 = process_cpu_time();
     let start = Instant::now();
-    // Each band of tile rows writes straight into its rows of the picture: no second copy of
-    // the image is ever held.
-    let mut pic = Picture::new(opts.width, opts.height);
+    // Each band of tile rows writes straight into its rows of the picture, encoded: no second
+    // copy of the image is ever held.
+    let mut pic = Picture::new(opts.width, opts.height, opts.encoding);
     let w = opts.width as usize;
     let rays = pool.install(|| {
-        pic.pixels_mut()
-            .par_chunks_mut(w * ts as usize)
+        pic.bytes_mut()
+            .par_chunks_mut(3 * w * ts as usize)
             .enumerate()
             .map(|(ty, band)| {
                 let mut rays = RayStats::default();
@@ -114,10 +117,8 @@ pub fn render(
                     let px = sampler.tile(x0, y0, x1, y1, &mut st);
                     let tw = (x1 - x0) as usize;
                     for (row, line) in px.chunks_exact(tw).enumerate() {
-                        let at = row * w + x0 as usize;
-                        for (dst, &c) in band[at..at + tw].iter_mut().zip(line) {
-                            *dst = crate::picture::to_pixel(c);
-                        }
+                        let at = 3 * (row * w + x0 as usize);
+                        opts.encoding.encode_row(line, &mut band[at..at + 3 * tw]);
                     }
                     rays.add(&st.stats);
                     progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);

@@ -166,7 +166,7 @@ fn check_glyph(g: &Glyph, rule: FillRule, size: u32) -> (usize, usize) {
                 "contains_2d disagrees with the oracle at {q:?} ({})",
                 g.name
             );
-            let drawn = pic.get(x, y).max_element() > 0.0;
+            let drawn = pic.get(x, y) != [0, 0, 0];
             assert_eq!(
                 drawn, expected,
                 "pixel ({x}, {y}) of '{}': rendered {drawn}, exact {expected}",

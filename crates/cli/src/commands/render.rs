@@ -142,6 +142,7 @@ pub(crate) fn trace_and_save(
         threshold: c.aa_threshold,
     };
     opts.threads = c.threads;
+    opts.encoding = enc;
     opts.trace.max_depth = c.max_depth.max(1);
     opts.trace.shadows = !c.no_shadows;
     opts.trace.adaptive_area_lights = !c.all_light_samples;
@@ -164,7 +165,7 @@ pub(crate) fn trace_and_save(
     let (mut pic, stats) = render(world, &opts, &progress)?;
     bar.finish_and_clear();
     overlay(&mut pic);
-    pic.save(output, enc)?;
+    pic.save(output)?;
     if !c.quiet {
         eprintln!(
             "{}: {width}x{height} in {:.2} s{}, {} rays ({} camera, {} shadow, {} secondary), {:.2} Mrays/s, {} thread{}",

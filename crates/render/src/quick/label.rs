@@ -89,7 +89,7 @@ pub fn draw_label(
                 if hits > 0 {
                     let a = hits as f64 / (N * N) as f64;
                     let (x, y) = (px as u32, py as u32);
-                    let c = pic.get(x, y);
+                    let c = pic.colour(x, y);
                     pic.set(x, y, c * (1.0 - a) + color * a);
                 }
             }
