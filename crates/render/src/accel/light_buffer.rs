@@ -50,15 +50,46 @@ pub struct LightBuffer {
     n: usize,
     /// `n / 2` (face coordinate `u` maps to cell `(u + 1) n / 2`).
     half: f64,
-    /// Cell `(face, i, j)` lists `ids[start[k] .. start[k + 1]]`, `k = (face n + j) n + i`,
-    /// in increasing `near2`.
+    /// Cell `(face, i, j)` lists `entries[start[k] .. start[k + 1]]`, `k = (face n + j) n + i`,
+    /// in increasing [`Entry::near2`].
     start: Vec<u32>,
-    ids: Vec<u32>,
-    /// Per pair: a lower bound on the squared distance from the centre to the points of the
-    /// member's box seen through the cell (rounded down to f32). A shadow ray's segment lies
-    /// within `|origin − light|` of the light, so members at least that far cannot block it; a
-    /// camera ray's hit at `t` is `t |dir|` from the eye.
-    near2: Vec<f32>,
+    entries: Vec<Entry>,
+}
+
+/// A member listed in a cell.
+#[derive(Clone, Copy, Debug)]
+pub struct Entry {
+    /// The member's index.
+    pub id: u32,
+    /// A lower bound on the squared distance from the centre to the points of the member's box
+    /// seen through the cell (rounded down to f32). A shadow ray's segment lies within
+    /// `|origin − light|` of the light, so members at least that far cannot block it; a camera
+    /// ray's hit at `t` is `t |dir|` from the eye.
+    pub near2: f32,
+}
+
+/// The cells of one face in which a member's box may be seen, while a buffer is built.
+struct FaceRect {
+    member: u32,
+    /// Index of the face's first cell.
+    first_cell: u32,
+    /// Cell columns and rows, inclusive.
+    i: (u16, u16),
+    j: (u16, u16),
+    /// The smallest depth of the box's visible part, squared.
+    z2: f64,
+    /// The box's squared distance from the centre.
+    near2: f64,
+}
+
+impl FaceRect {
+    fn for_each_cell(&self, n: usize, mut f: impl FnMut(usize)) {
+        for j in self.j.0 as usize..=self.j.1 as usize {
+            for i in self.i.0 as usize..=self.i.1 as usize {
+                f(self.first_cell as usize + j * n + i);
+            }
+        }
+    }
 }
 
 /// The other two axes of a face's major axis.
@@ -84,8 +115,6 @@ impl LightBuffer {
         // Members nearest the light first, so that a query can stop at the first one too far.
         let mut order: Vec<u32> = (0..bounds.len() as u32).collect();
         order.sort_by(|&a, &b| near2[a as usize].total_cmp(&near2[b as usize]));
-        // (cell, member, squared distance bound) triples in that order.
-        let mut pairs: Vec<(u32, u32, f32)> = Vec::new();
         // The smallest u² over the face coordinates of cell i (widened far beyond rounding).
         let u_min2: Vec<f64> = (0..n)
             .map(|i| {
@@ -102,6 +131,8 @@ impl LightBuffer {
             })
             .collect();
         let cell_of = |u: f64| cell_index((u + 1.0) * (0.5 * n as f64), n);
+        // Each member's cell rectangle on each face that sees it, in member order.
+        let mut rects: Vec<FaceRect> = Vec::new();
         for &m in &order {
             let b = &bounds[m as usize];
             if b.is_empty() {
@@ -165,48 +196,58 @@ impl LightBuffer {
                         z_min,
                     )
                 };
-                let near2_box = if near.is_finite() { near * near } else { 0.0 };
-                let z2 = z_min * z_min;
-                for j in j0..=j1 {
-                    let zv2 = z2 * (1.0 + u_min2[j]);
-                    for (i, &um2) in u_min2.iter().enumerate().take(i1 + 1).skip(i0) {
-                        // Seen through this cell, a box point at depth z >= z_min is
-                        // z √(1 + u² + v²) away; never less than the box's distance either.
-                        let bound = (zv2 + z2 * um2).max(near2_box) * (1.0 - 1e-9);
-                        pairs.push((((face * n + j) * n + i) as u32, m, round_down(bound)));
-                    }
+                rects.push(FaceRect {
+                    member: m,
+                    first_cell: (face * n * n) as u32,
+                    i: (i0 as u16, i1 as u16),
+                    j: (j0 as u16, j1 as u16),
+                    z2: z_min * z_min,
+                    near2: if near.is_finite() { near * near } else { 0.0 },
+                });
+            }
+        }
+        // Cells are filled by counting (no list of pairs is ever held): `start[c]` first
+        // counts cell c's members, then becomes the end of its list, and filling from the last
+        // rectangle backwards moves it down to the list's start, the lists in member order.
+        let mut start = vec![0u32; cells + 1];
+        for r in &rects {
+            r.for_each_cell(n, |c| start[c] += 1);
+        }
+        let mut total = 0;
+        for s in start.iter_mut() {
+            total += *s;
+            *s = total;
+        }
+        let mut entries = vec![Entry { id: 0, near2: 0.0 }; total as usize];
+        for r in rects.iter().rev() {
+            for j in r.j.0 as usize..=r.j.1 as usize {
+                let zv2 = r.z2 * (1.0 + u_min2[j]);
+                for i in r.i.0 as usize..=r.i.1 as usize {
+                    // Seen through this cell, a box point at depth z >= z_min is
+                    // z √(1 + u² + v²) away; never less than the box's distance either.
+                    let bound = (zv2 + r.z2 * u_min2[i]).max(r.near2) * (1.0 - 1e-9);
+                    let c = r.first_cell as usize + j * n + i;
+                    start[c] -= 1;
+                    entries[start[c] as usize] = Entry {
+                        id: r.member,
+                        near2: round_down(bound),
+                    };
                 }
             }
         }
-        let mut start = vec![0u32; cells + 1];
-        for &(c, _, _) in &pairs {
-            start[c as usize + 1] += 1;
-        }
-        for c in 0..cells {
-            start[c + 1] += start[c];
-        }
-        let mut cell_pairs = vec![(0u32, 0f32); pairs.len()];
-        let mut next = start.clone();
-        for &(c, m, d2) in &pairs {
-            cell_pairs[next[c as usize] as usize] = (m, d2);
-            next[c as usize] += 1;
-        }
-        drop(pairs);
         // Each cell's list by its own bound (stable: ties keep the box-distance order).
         for c in 0..cells {
-            let list = &mut cell_pairs[start[c] as usize..start[c + 1] as usize];
+            let list = &mut entries[start[c] as usize..start[c + 1] as usize];
             if list.len() > 1 {
-                list.sort_by(|a, b| a.1.total_cmp(&b.1));
+                list.sort_by(|a, b| a.near2.total_cmp(&b.near2));
             }
         }
-        let (ids, near2) = cell_pairs.into_iter().unzip();
         LightBuffer {
             position,
             n,
             half: 0.5 * n as f64,
             start,
-            ids,
-            near2,
+            entries,
         }
     }
 
@@ -214,14 +255,14 @@ impl LightBuffer {
     /// lower bound on the squared distance of its box's points seen that way, in increasing
     /// bound; `None` at the light itself (no direction: every member may block).
     #[inline(always)]
-    pub fn members_toward(&self, p: DVec3) -> Option<(&[u32], &[f32])> {
+    pub fn members_toward(&self, p: DVec3) -> Option<&[Entry]> {
         self.members_along(p - self.position)
     }
 
     /// [`LightBuffer::members_toward`] for direction `d` from the centre; `None` for a zero or
     /// non-finite direction.
     #[inline(always)]
-    pub fn members_along(&self, d: DVec3) -> Option<(&[u32], &[f32])> {
+    pub fn members_along(&self, d: DVec3) -> Option<&[Entry]> {
         let ad = d.abs();
         // Major axis, its component and the other two in `OTHER` order, without indexing.
         let (a, za, ub, vc) = if ad.x >= ad.y && ad.x >= ad.z {
@@ -241,8 +282,7 @@ impl LightBuffer {
         let scale = half / z;
         let cell = |c: f64| cell_index(c * scale + half, n);
         let k = (face * n + cell(vc)) * n + cell(ub);
-        let range = self.start[k] as usize..self.start[k + 1] as usize;
-        Some((&self.ids[range.clone()], &self.near2[range]))
+        Some(&self.entries[self.start[k] as usize..self.start[k + 1] as usize])
     }
 
     /// The leaf of `members` that blocks a shadow ray from `ray.origin` toward this light
@@ -259,13 +299,13 @@ impl LightBuffer {
         t_max: f64,
     ) -> Option<&'a dyn Shape> {
         match self.members_toward(ray.origin) {
-            Some((ids, near2)) => {
+            Some(entries) => {
                 // Padded: the squared distances round.
                 let reach2 = (ray.origin - self.position).length_squared() * (1.0 + 1e-9);
                 let inv = DVec3::ONE / ray.dir;
                 // (A plain loop: as an iterator chain the closures were no longer inlined.)
-                for (&i, &d2) in ids.iter().zip(near2) {
-                    if f64::from(d2) >= reach2 {
+                for &Entry { id: i, near2 } in entries {
+                    if f64::from(near2) >= reach2 {
                         break;
                     }
                     let m = members[i as usize].as_ref();
@@ -306,7 +346,7 @@ impl LightBuffer {
             self.starts_here(ray),
             "the ray must start at the buffer's centre"
         );
-        let (ids, near2) = self.members_along(ray.dir)?;
+        let entries = self.members_along(ray.dir)?;
         // Padded: the squared distances round.
         let len2 = ray.dir.length_squared() * (1.0 + 1e-9);
         let inv = DVec3::ONE / ray.dir;
@@ -314,8 +354,8 @@ impl LightBuffer {
         // The search limit and its squared distance change only with the best hit.
         let mut limit = t_max;
         let mut reach2 = limit * limit * len2;
-        for (&i, &d2) in ids.iter().zip(near2) {
-            if f64::from(d2) > reach2 {
+        for &Entry { id: i, near2 } in entries {
+            if f64::from(near2) > reach2 {
                 break;
             }
             if bounds[i as usize]
@@ -416,17 +456,20 @@ mod tests {
             // the box at exactly the box's distance, where a bound must still hold.
             let beyond = bounds.iter().map(|b| light + (light.clamp(b.min, b.max) - light) * 2.0);
             for p in points.into_iter().chain(beyond) {
-                let Some((ids, near2)) = lb.members_toward(p) else { continue };
-                prop_assert!(near2.windows(2).all(|w| w[0] <= w[1]), "list not sorted");
+                let Some(entries) = lb.members_toward(p) else { continue };
+                prop_assert!(
+                    entries.windows(2).all(|w| w[0].near2 <= w[1].near2),
+                    "list not sorted"
+                );
                 for (m, b) in bounds.iter().enumerate() {
                     let Some(s0) = segment_entry(b, light, p) else { continue };
                     // The box's first point on the segment from the light, and its distance.
                     let d2 = (s0 * (p - light)).length_squared();
                     let reach2 = (p - light).length_squared() * (1.0 + 1e-9);
-                    let listed = ids.iter().position(|&i| i == m as u32);
+                    let listed = entries.iter().position(|e| e.id == m as u32);
                     prop_assert!(
                         listed.is_some_and(|k| {
-                            let bound = f64::from(near2[k]);
+                            let bound = f64::from(entries[k].near2);
                             bound <= d2 * (1.0 + 1e-10) && bound < reach2
                         }),
                         "box {m} {b:?} meets the segment from {light:?} to {p:?} at distance² \
@@ -449,19 +492,19 @@ mod tests {
             DVec3::new(0.3, -0.2, -1.0),
             DVec3::new(1.0, 1.0, 1.0),
         ] {
-            assert!(lb.members_toward(light + d * 5.0).unwrap().0.contains(&1));
+            assert!(lb.members_toward(light + d * 5.0).unwrap().iter().any(|e| e.id == 1));
         }
         assert!(lb.members_toward(light).is_none());
         // The far box is only toward itself.
         assert!(lb
             .members_toward(DVec3::splat(60.0))
             .unwrap()
-            .0
-            .contains(&0));
+            .iter()
+            .any(|e| e.id == 0));
         assert!(!lb
             .members_toward(light - DVec3::splat(5.0))
             .unwrap()
-            .0
-            .contains(&0));
+            .iter()
+            .any(|e| e.id == 0));
     }
 }
