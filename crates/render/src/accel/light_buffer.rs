@@ -23,9 +23,15 @@
 //! distance to the box: a wall behind the text is near the eye straight ahead, but not through
 //! the cells looking at the text's edges, and is tried after the glyphs there.
 //!
-//! Memory per buffer: `6 n²` cell starts (4 bytes each, `n = 4 √members` clamped to 8..=512)
-//! and 8 bytes per (cell, member) pair; the members' boxes are shared by all buffers of a
-//! scene (the 2,165-glyph benchmark: about 1 MB per buffer).
+//! A member seen through more than a quarter of a face's cells (a wall, a ground plane) is
+//! kept out of that face's cells, in a short per-face list tried after the cell's own; a face
+//! whose cells would list nothing else stores no cells at all.
+//!
+//! Memory per buffer: `n²` cell starts per face that stores cells (4 bytes each,
+//! `n = 8 √members` clamped to 8..=512) and 8 bytes per (cell, member) pair; the members'
+//! boxes are shared by all buffers of a scene. In the 2,165-glyph benchmark one face of
+//! 372² cells (0.55 MB of starts) per buffer. With `4 √members` cells and the wall in every
+//! cell of five faces the buffers cost 1,000 more page faults and 2.5% more instructions.
 
 use glam::DVec3;
 
@@ -38,7 +44,7 @@ use super::Nearest;
 const PAD: f64 = 1e-9;
 
 /// Cells along a face edge per square root of the member count.
-const CELLS_PER_SQRT_MEMBER: f64 = 4.0;
+const CELLS_PER_SQRT_MEMBER: f64 = 8.0;
 
 /// Largest number of cells along a face edge.
 const MAX_N: usize = 512;
@@ -50,9 +56,16 @@ pub struct LightBuffer {
     n: usize,
     /// `n / 2` (face coordinate `u` maps to cell `(u + 1) n / 2`).
     half: f64,
-    /// Cell `(face, i, j)` lists `entries[start[k] .. start[k + 1]]`, `k = (face n + j) n + i`,
-    /// in increasing [`Entry::near2`].
+    /// Cell `(face, i, j)` lists `entries[start[k] .. start[k + 1]]`,
+    /// `k = face_first[face] + j n + i`, in increasing [`Entry::near2`].
     start: Vec<u32>,
+    /// Index of each face's first cell; `u32::MAX` for a face whose cells list no member (its
+    /// cells are not stored: a light above a text block sees it through one or two faces).
+    face_first: [u32; 6],
+    /// Per face: the members seen through more than a quarter of its cells (a ground plane, a
+    /// back wall), each with its box's squared distance. They are kept out of the cells (a
+    /// wall would be in every cell of five faces) and tried after a cell's own members.
+    wide: [Vec<Entry>; 6],
     entries: Vec<Entry>,
 }
 
@@ -71,8 +84,7 @@ pub struct Entry {
 /// The cells of one face in which a member's box may be seen, while a buffer is built.
 struct FaceRect {
     member: u32,
-    /// Index of the face's first cell.
-    first_cell: u32,
+    face: u8,
     /// Cell columns and rows, inclusive.
     i: (u16, u16),
     j: (u16, u16),
@@ -83,10 +95,11 @@ struct FaceRect {
 }
 
 impl FaceRect {
-    fn for_each_cell(&self, n: usize, mut f: impl FnMut(usize)) {
+    fn for_each_cell(&self, n: usize, face_first: &[u32; 6], mut f: impl FnMut(usize)) {
+        let first = face_first[self.face as usize] as usize;
         for j in self.j.0 as usize..=self.j.1 as usize {
             for i in self.i.0 as usize..=self.i.1 as usize {
-                f(self.first_cell as usize + j * n + i);
+                f(first + j * n + i);
             }
         }
     }
@@ -100,7 +113,6 @@ impl LightBuffer {
     pub fn new(position: DVec3, bounds: &[Aabb]) -> Self {
         let n = (((bounds.len() as f64).sqrt() * CELLS_PER_SQRT_MEMBER).ceil() as usize)
             .clamp(8, MAX_N);
-        let cells = 6 * n * n;
         let near2: Vec<f64> = bounds
             .iter()
             .map(|b| {
@@ -131,15 +143,17 @@ impl LightBuffer {
             })
             .collect();
         let cell_of = |u: f64| cell_index((u + 1.0) * (0.5 * n as f64), n);
-        // Each member's cell rectangle on each face that sees it, in member order.
+        // Each member's cell rectangle on each face that sees it, in member order, or its
+        // entry in the face's wide members.
         let mut rects: Vec<FaceRect> = Vec::new();
+        let mut wide: [Vec<Entry>; 6] = Default::default();
         for &m in &order {
             let b = &bounds[m as usize];
             if b.is_empty() {
                 continue;
             }
             let near = near2[m as usize].sqrt();
-            for face in 0..6 {
+            for (face, face_wide) in wide.iter_mut().enumerate() {
                 let (a, s) = (face / 2, if face % 2 == 0 { 1.0 } else { -1.0 });
                 let (ob, oc) = OTHER[a];
                 let (lo, hi) = (b.min - position, b.max - position);
@@ -196,22 +210,43 @@ impl LightBuffer {
                         z_min,
                     )
                 };
+                let near2 = if near.is_finite() { near * near } else { 0.0 };
+                if (i1 - i0 + 1) * (j1 - j0 + 1) > n * n / 4 {
+                    // The bound over the whole rectangle: its smallest u² and v².
+                    let min2 = |a: usize, b: usize| {
+                        u_min2[a..=b].iter().copied().fold(f64::INFINITY, f64::min)
+                    };
+                    let bound = (z_min * z_min * (1.0 + min2(i0, i1) + min2(j0, j1))).max(near2);
+                    face_wide.push(Entry {
+                        id: m,
+                        near2: round_down(bound * (1.0 - 1e-9)),
+                    });
+                    continue;
+                }
                 rects.push(FaceRect {
                     member: m,
-                    first_cell: (face * n * n) as u32,
+                    face: face as u8,
                     i: (i0 as u16, i1 as u16),
                     j: (j0 as u16, j1 as u16),
                     z2: z_min * z_min,
-                    near2: if near.is_finite() { near * near } else { 0.0 },
+                    near2,
                 });
             }
         }
         // Cells are filled by counting (no list of pairs is ever held): `start[c]` first
         // counts cell c's members, then becomes the end of its list, and filling from the last
         // rectangle backwards moves it down to the list's start, the lists in member order.
+        let mut face_first = [u32::MAX; 6];
+        let mut cells = 0;
+        for (face, first) in face_first.iter_mut().enumerate() {
+            if rects.iter().any(|r| r.face as usize == face) {
+                *first = cells as u32;
+                cells += n * n;
+            }
+        }
         let mut start = vec![0u32; cells + 1];
         for r in &rects {
-            r.for_each_cell(n, |c| start[c] += 1);
+            r.for_each_cell(n, &face_first, |c| start[c] += 1);
         }
         let mut total = 0;
         for s in start.iter_mut() {
@@ -220,13 +255,15 @@ impl LightBuffer {
         }
         let mut entries = vec![Entry { id: 0, near2: 0.0 }; total as usize];
         for r in rects.iter().rev() {
+            let (i0, i1) = (r.i.0 as usize, r.i.1 as usize);
             for j in r.j.0 as usize..=r.j.1 as usize {
                 let zv2 = r.z2 * (1.0 + u_min2[j]);
-                for i in r.i.0 as usize..=r.i.1 as usize {
+                let row = face_first[r.face as usize] as usize + j * n;
+                for (i, &um2) in u_min2.iter().enumerate().take(i1 + 1).skip(i0) {
                     // Seen through this cell, a box point at depth z >= z_min is
                     // z √(1 + u² + v²) away; never less than the box's distance either.
-                    let bound = (zv2 + r.z2 * u_min2[i]).max(r.near2) * (1.0 - 1e-9);
-                    let c = r.first_cell as usize + j * n + i;
+                    let bound = (zv2 + r.z2 * um2).max(r.near2) * (1.0 - 1e-9);
+                    let c = row + i;
                     start[c] -= 1;
                     entries[start[c] as usize] = Entry {
                         id: r.member,
@@ -247,22 +284,25 @@ impl LightBuffer {
             n,
             half: 0.5 * n as f64,
             start,
+            face_first,
+            wide,
             entries,
         }
     }
 
     /// The members whose boxes can be seen from the light in the direction of `p`, each with a
-    /// lower bound on the squared distance of its box's points seen that way, in increasing
-    /// bound; `None` at the light itself (no direction: every member may block).
+    /// lower bound on the squared distance of its box's points seen that way: the cell's own,
+    /// in increasing bound, and the face's wide members; `None` at the light itself (no
+    /// direction: every member may block).
     #[inline(always)]
-    pub fn members_toward(&self, p: DVec3) -> Option<&[Entry]> {
+    pub fn members_toward(&self, p: DVec3) -> Option<(&[Entry], &[Entry])> {
         self.members_along(p - self.position)
     }
 
     /// [`LightBuffer::members_toward`] for direction `d` from the centre; `None` for a zero or
     /// non-finite direction.
     #[inline(always)]
-    pub fn members_along(&self, d: DVec3) -> Option<&[Entry]> {
+    pub fn members_along(&self, d: DVec3) -> Option<(&[Entry], &[Entry])> {
         let ad = d.abs();
         // Major axis, its component and the other two in `OTHER` order, without indexing.
         let (a, za, ub, vc) = if ad.x >= ad.y && ad.x >= ad.z {
@@ -281,8 +321,16 @@ impl LightBuffer {
         // (c / z + 1) n / 2 with one division.
         let scale = half / z;
         let cell = |c: f64| cell_index(c * scale + half, n);
-        let k = (face * n + cell(vc)) * n + cell(ub);
-        Some(&self.entries[self.start[k] as usize..self.start[k + 1] as usize])
+        let first = self.face_first[face];
+        let wide = &self.wide[face];
+        if first == u32::MAX {
+            return Some((&[], wide));
+        }
+        let k = first as usize + cell(vc) * n + cell(ub);
+        Some((
+            &self.entries[self.start[k] as usize..self.start[k + 1] as usize],
+            wide,
+        ))
     }
 
     /// The leaf of `members` that blocks a shadow ray from `ray.origin` toward this light
@@ -299,25 +347,35 @@ impl LightBuffer {
         t_max: f64,
     ) -> Option<&'a dyn Shape> {
         match self.members_toward(ray.origin) {
-            Some(entries) => {
+            Some((cell, wide)) => {
                 // Padded: the squared distances round.
                 let reach2 = (ray.origin - self.position).length_squared() * (1.0 + 1e-9);
                 let inv = DVec3::ONE / ray.dir;
-                // (A plain loop: as an iterator chain the closures were no longer inlined.)
-                for &Entry { id: i, near2 } in entries {
+                // (Plain loops and a macro: closures and iterator chains were not inlined.)
+                macro_rules! try_member {
+                    ($i:expr) => {
+                        let m = members[$i as usize].as_ref();
+                        if !skip.is_some_and(|s| std::ptr::addr_eq(s, m))
+                            && bounds[$i as usize]
+                                .hit_interval(ray, inv, t_min, t_max)
+                                .is_some()
+                        {
+                            if let Some(b) = m.occluder(ray, t_min, t_max).blocker(m) {
+                                return Some(b);
+                            }
+                        }
+                    };
+                }
+                // The cell's list is sorted by bound; the wide members are not.
+                for &Entry { id, near2 } in cell {
                     if f64::from(near2) >= reach2 {
                         break;
                     }
-                    let m = members[i as usize].as_ref();
-                    if skip.is_some_and(|s| std::ptr::addr_eq(s, m))
-                        || bounds[i as usize]
-                            .hit_interval(ray, inv, t_min, t_max)
-                            .is_none()
-                    {
-                        continue;
-                    }
-                    if let Some(b) = m.occluder(ray, t_min, t_max).blocker(m) {
-                        return Some(b);
+                    try_member!(id);
+                }
+                for &Entry { id, near2 } in wide {
+                    if f64::from(near2) < reach2 {
+                        try_member!(id);
                     }
                 }
                 None
@@ -346,7 +404,7 @@ impl LightBuffer {
             self.starts_here(ray),
             "the ray must start at the buffer's centre"
         );
-        let entries = self.members_along(ray.dir)?;
+        let (cell, wide) = self.members_along(ray.dir)?;
         // Padded: the squared distances round.
         let len2 = ray.dir.length_squared() * (1.0 + 1e-9);
         let inv = DVec3::ONE / ray.dir;
@@ -354,20 +412,29 @@ impl LightBuffer {
         // The search limit and its squared distance change only with the best hit.
         let mut limit = t_max;
         let mut reach2 = limit * limit * len2;
-        for &Entry { id: i, near2 } in entries {
+        // (A macro, not a closure: LLVM did not inline the closure's two calls.)
+        macro_rules! visit {
+            ($i:expr) => {
+                let i = $i as usize;
+                if bounds[i].hit_interval(ray, inv, t_min, limit).is_some() {
+                    if let Some(h) = members[i].intersect(ray, t_min, limit) {
+                        near.offer(h);
+                        limit = near.limit(t_max);
+                        reach2 = limit * limit * len2;
+                    }
+                }
+            };
+        }
+        // The cell's list is sorted by bound; the wide members (tried last) are not.
+        for &Entry { id, near2 } in cell {
             if f64::from(near2) > reach2 {
                 break;
             }
-            if bounds[i as usize]
-                .hit_interval(ray, inv, t_min, limit)
-                .is_none()
-            {
-                continue;
-            }
-            if let Some(h) = members[i as usize].intersect(ray, t_min, limit) {
-                near.offer(h);
-                limit = near.limit(t_max);
-                reach2 = limit * limit * len2;
+            visit!(id);
+        }
+        for &Entry { id, near2 } in wide {
+            if f64::from(near2) <= reach2 {
+                visit!(id);
             }
         }
         near.into_hit()
@@ -456,11 +523,12 @@ mod tests {
             // the box at exactly the box's distance, where a bound must still hold.
             let beyond = bounds.iter().map(|b| light + (light.clamp(b.min, b.max) - light) * 2.0);
             for p in points.into_iter().chain(beyond) {
-                let Some(entries) = lb.members_toward(p) else { continue };
+                let Some((cell, wide)) = lb.members_toward(p) else { continue };
                 prop_assert!(
-                    entries.windows(2).all(|w| w[0].near2 <= w[1].near2),
+                    cell.windows(2).all(|w| w[0].near2 <= w[1].near2),
                     "list not sorted"
                 );
+                let entries: Vec<Entry> = cell.iter().chain(wide).copied().collect();
                 for (m, b) in bounds.iter().enumerate() {
                     let Some(s0) = segment_entry(b, light, p) else { continue };
                     // The box's first point on the segment from the light, and its distance.
@@ -480,6 +548,12 @@ mod tests {
         }
     }
 
+    /// Whether member `id` is listed toward `p`, in the cell or among the wide members.
+    fn listed(lb: &LightBuffer, p: DVec3, id: u32) -> bool {
+        let (cell, wide) = lb.members_toward(p).unwrap();
+        cell.iter().chain(wide).any(|e| e.id == id)
+    }
+
     #[test]
     fn a_box_around_the_light_is_listed_everywhere() {
         let light = DVec3::new(1.0, 2.0, 3.0);
@@ -492,19 +566,29 @@ mod tests {
             DVec3::new(0.3, -0.2, -1.0),
             DVec3::new(1.0, 1.0, 1.0),
         ] {
-            assert!(lb.members_toward(light + d * 5.0).unwrap().iter().any(|e| e.id == 1));
+            assert!(listed(&lb, light + d * 5.0, 1));
         }
         assert!(lb.members_toward(light).is_none());
         // The far box is only toward itself.
-        assert!(lb
-            .members_toward(DVec3::splat(60.0))
-            .unwrap()
-            .iter()
-            .any(|e| e.id == 0));
-        assert!(!lb
-            .members_toward(light - DVec3::splat(5.0))
-            .unwrap()
-            .iter()
-            .any(|e| e.id == 0));
+        assert!(listed(&lb, DVec3::splat(60.0), 0));
+        assert!(!listed(&lb, light - DVec3::splat(5.0), 0));
+    }
+
+    #[test]
+    fn a_wall_is_a_wide_member_of_the_faces_that_see_it() {
+        // A wall below the light and a small box above the wall.
+        let light = DVec3::new(0.0, 0.0, 10.0);
+        let wall = Aabb::new(
+            DVec3::new(-100.0, -100.0, -1.0),
+            DVec3::new(100.0, 100.0, -1.0),
+        );
+        let small = Aabb::new(DVec3::new(0.5, 0.5, 0.0), DVec3::new(0.7, 0.6, 0.2));
+        let lb = LightBuffer::new(light, &[wall, small]);
+        let (cell, wide) = lb.members_toward(DVec3::new(0.6, 0.55, -1.0)).unwrap();
+        assert!(cell.iter().any(|e| e.id == 1) && !cell.iter().any(|e| e.id == 0));
+        assert!(wide.iter().any(|e| e.id == 0));
+        // Only the face looking down stores cells; the side faces only see the wall.
+        assert_eq!(lb.face_first.iter().filter(|&&f| f != u32::MAX).count(), 1);
+        assert!(listed(&lb, DVec3::new(50.0, 0.0, 9.0), 0));
     }
 }
