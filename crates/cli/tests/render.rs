@@ -244,6 +244,45 @@ fn a_missing_glyph_names_the_character_and_the_string() {
 }
 
 #[test]
+fn a_broken_outline_fails_when_used_and_names_its_place() {
+    // Glyph O's first record has a value that starts like a number but is not one.
+    let d = temp_dir("badoutline");
+    write_fixture(&d);
+    let at = FONT.find("/O\n").unwrap();
+    let line = FONT[at..].lines().nth(3).unwrap();
+    let bad = FONT[..at].to_string() + &FONT[at..].replacen(line, "l 0.1x 0.2", 1);
+    std::fs::write(d.join("test.ppf"), &bad).unwrap();
+    let expected_line = bad[..bad.find("0.1x").unwrap()].lines().count();
+    let render = |text: &str| {
+        let sff = d.join("s.sff");
+        std::fs::write(&sff, scene("test.ppf", text)).unwrap();
+        bin()
+            .args([
+                "render",
+                sff.to_str().unwrap(),
+                "-o",
+                d.join("x.png").to_str().unwrap(),
+                "--width",
+                "40",
+                "--height",
+                "30",
+                "--quiet",
+            ])
+            .output()
+            .unwrap()
+    };
+    // A string without O renders: an outline is read only when a glyph is used.
+    assert!(render("LT").status.success());
+    let r = render("LOT");
+    assert_eq!(r.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        err.contains(&format!("test.ppf:{expected_line}:3")) && err.contains("'0.1x'"),
+        "{err}"
+    );
+}
+
+#[test]
 fn an_unwritable_output_fails_with_exit_2_and_leaves_nothing() {
     let d = temp_dir("unwritable");
     write_fixture(&d);

@@ -17,6 +17,33 @@ fn is_space(b: u8) -> bool {
     matches!(b, b' ' | b'\t' | b'\n' | b'\r' | 0x0b | 0x0c)
 }
 
+/// The end of the token that continues at `i`: the first white space byte from `i` on (or the
+/// end). Eight bytes at a time: white space bytes are all at most b' ', and the first byte
+/// below 0x21 of a word is found exactly by the borrow trick (a borrow only carries upward,
+/// so no lower byte is flagged falsely); a control byte that is not white space there
+/// continues the token, as in [`Lexer::peek`].
+#[inline]
+fn token_end(bytes: &[u8], mut i: usize) -> usize {
+    const ONES: u64 = 0x0101_0101_0101_0101;
+    while let Some(chunk) = bytes.get(i..i + 8) {
+        let x = u64::from_le_bytes(chunk.try_into().unwrap_or([0; 8]));
+        let low = x.wrapping_sub(ONES * 0x21) & !x & (ONES * 0x80);
+        if low == 0 {
+            i += 8;
+            continue;
+        }
+        let k = i + (low.trailing_zeros() / 8) as usize;
+        if is_space(bytes[k]) {
+            return k;
+        }
+        i = k + 1;
+    }
+    while i < bytes.len() && !is_space(bytes[i]) {
+        i += 1;
+    }
+    i
+}
+
 /// A token and its byte offset.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Token<'a> {
@@ -79,6 +106,21 @@ impl<'a> Lexer<'a> {
         let (v, n) = fast_real_prefix(&self.bytes[self.pos..])?;
         self.pos += n;
         Some(v)
+    }
+
+    /// Steps over the next token if it starts like a number (a digit, a sign or a point) and
+    /// returns true; otherwise consumes only the white space before it and returns false.
+    #[inline]
+    pub fn skip_numeric_token(&mut self) -> bool {
+        self.skip_space();
+        if !matches!(
+            self.bytes.get(self.pos),
+            Some(b'0'..=b'9' | b'-' | b'+' | b'.')
+        ) {
+            return false;
+        }
+        self.pos = token_end(self.bytes, self.pos + 1);
+        true
     }
 
     /// Consumes a token just returned by [`Lexer::peek`].
@@ -413,6 +455,23 @@ pub(crate) fn parse_count(text: &str) -> Option<Result<u32, ParseErrorKind>> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn token_end_finds_the_first_white_space_byte() {
+        // Every position of every byte value around the word boundaries, against the plain scan.
+        for v in 0u8..=255 {
+            for at in 0..20 {
+                let mut b = vec![b'7'; 24];
+                b[at] = v;
+                for start in 0..b.len() {
+                    let plain = (start..b.len())
+                        .find(|&i| super::is_space(b[i]))
+                        .unwrap_or(b.len());
+                    assert_eq!(super::token_end(&b, start), plain, "byte {v} at {at}");
+                }
+            }
+        }
+    }
+
     use super::*;
 
     #[test]

@@ -73,7 +73,7 @@ pub use error::{Error, LineIndex, Location, ParseError, ParseErrorKind};
 pub use model::{
     Contour, Element, Encoding, EncodingEntry, FillRule, Font, FontInfo, Glyph, KernPair, Segment,
 };
-pub use parse::{parse_ppe, parse_ppf};
+pub use parse::{index_ppf, parse_outline, parse_ppe, parse_ppf, FontIndex, OutlineRef};
 pub use write::{write_ppe, write_ppf};
 
 /// Reads a file as UTF-8 text, with typed errors naming the file.
@@ -97,6 +97,24 @@ fn with_file(mut e: Box<ParseError>, path: &Path) -> Error {
 pub fn read_ppf(path: &Path) -> Result<Font, Error> {
     let text = read_text(path)?;
     parse_ppf(&text).map_err(|e| with_file(e, path))
+}
+
+/// Reads a `.ppf` file's index (see [`FontIndex`]) and returns it with the file's text, which
+/// [`parse_outline`] needs.
+pub fn read_ppf_index(path: &Path) -> Result<(String, FontIndex), Error> {
+    let text = read_text(path)?;
+    let index = parse::index_ppf(&text).map_err(|e| with_file(e, path))?;
+    Ok((text, index))
+}
+
+/// [`parse_outline`] for a file read by [`read_ppf_index`], errors naming the file.
+pub fn read_outline(
+    path: &Path,
+    text: &str,
+    at: OutlineRef,
+    name: &str,
+) -> Result<Vec<Contour>, Error> {
+    parse::parse_outline(text, at, name).map_err(|e| with_file(e, path))
 }
 
 /// Reads and parses a `.ppe` file.

@@ -121,6 +121,60 @@ pub fn parse_ppf(src: &str) -> Result<Font, Box<ParseError>> {
     FontReader::new(src, ()).run()
 }
 
+/// Where a glyph's outline is in the source text of a [`FontIndex`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct OutlineRef {
+    /// Offset of the glyph's contour count.
+    pub offset: usize,
+    /// The number of contours.
+    pub contours: u32,
+}
+
+/// A font read without its outlines: every glyph's name, metrics, Unicode values and kerning
+/// (in [`FontIndex::font`], whose glyphs have no contours) and where each outline is, to be
+/// parsed when needed with [`parse_outline`]. A renderer that uses 60 glyphs of a 2,000-glyph
+/// font reads only those outlines in full (the DejaVu Sans file is 3 MB, nearly all of it
+/// coordinates). The structure of the whole file is checked as [`parse_ppf`] does; the values
+/// of the coordinates are checked only when an outline is parsed.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct FontIndex {
+    /// The font, glyphs without contours.
+    pub font: Font,
+    /// Per glyph of `font.glyphs`: where its outline is.
+    pub outlines: Vec<OutlineRef>,
+}
+
+/// Reads the index of `.ppf` text (see [`FontIndex`]).
+pub fn index_ppf(src: &str) -> Result<FontIndex, Box<ParseError>> {
+    let mut r = FontReader::new(src, ());
+    r.skip_outlines = true;
+    let font = r.run_inner()?;
+    Ok(FontIndex {
+        font,
+        outlines: r.outlines,
+    })
+}
+
+/// Parses the outline of glyph `name` found at `at` in the same text `src` that
+/// [`index_ppf`] indexed: its contours exactly as [`parse_ppf`] reads them, with the same
+/// errors and locations.
+pub fn parse_outline(
+    src: &str,
+    at: OutlineRef,
+    name: &str,
+) -> Result<Vec<Contour>, Box<ParseError>> {
+    let mut r = FontReader::new(src, ());
+    r.lx.pos = at.offset;
+    let (n, _) = r.count(|| format!("the number of contours of glyph '{name}'"))?;
+    if n != at.contours {
+        return Err(r.expected(format!(
+            "{} contours for glyph '{name}', as the index read",
+            at.contours
+        )));
+    }
+    Ok(r.outline::<false>(name, n)?.0)
+}
+
 /// Parses `.ppf` text and records where every glyph, contour and element came from.
 pub fn parse_ppf_with_map(src: &str) -> Result<(Font, FontSourceMap), Box<ParseError>> {
     let mut r = FontReader::new(src, FontSourceMap::default());
@@ -133,6 +187,9 @@ struct FontReader<'a, S> {
     spans: S,
     font: Font,
     info_seen: bool,
+    /// Index mode: glyph outlines are stepped over and located in `outlines`.
+    skip_outlines: bool,
+    outlines: Vec<OutlineRef>,
 }
 
 /// Keywords allowed after a glyph's records.
@@ -148,6 +205,8 @@ impl<'a, S: Spans> FontReader<'a, S> {
             spans,
             font: Font::default(),
             info_seen: false,
+            skip_outlines: false,
+            outlines: Vec::new(),
         }
     }
 
@@ -262,6 +321,31 @@ impl<'a, S: Spans> FontReader<'a, S> {
             return self.info_block();
         }
         self.spans.glyph(t.offset, t.text.len());
+        let (contours, last_len) = if self.skip_outlines {
+            self.outlines.push(OutlineRef {
+                offset: count_off,
+                contours: n_contours,
+            });
+            self.outline::<true>(name, n_contours)?
+        } else {
+            self.outline::<false>(name, n_contours)?
+        };
+        let mut glyph = Glyph::new(name, contours);
+        self.glyph_extensions(&mut glyph, n_contours, last_len)?;
+        self.font.glyphs.push(glyph);
+        Ok(())
+    }
+
+    /// The contours of glyph `name` after its contour count, and the element count of the
+    /// last one. With `SKIP`, the records are checked for their letters and number of values
+    /// only (each value must start like a number) and no contour is kept: the outline is read
+    /// on demand later ([`parse_outline`]).
+    fn outline<const SKIP: bool>(
+        &mut self,
+        name: &str,
+        n_contours: u32,
+    ) -> Result<(Vec<Contour>, usize), Box<ParseError>> {
+        let mut last_len = 0;
         // Never trust a declared count for allocation: grow as the data arrives.
         let mut contours = Vec::with_capacity((n_contours as usize).min(8));
         for ci in 0..n_contours {
@@ -285,7 +369,9 @@ impl<'a, S: Spans> FontReader<'a, S> {
                 ));
             }
             self.spans.contour(off);
-            let mut elements = Vec::with_capacity((n_elems as usize).min(64));
+            last_len = n_elems as usize;
+            let mut elements =
+                Vec::with_capacity(if SKIP { 0 } else { (n_elems as usize).min(64) });
             for ei in 0..n_elems {
                 let Some(rt) = self.lx.peek() else {
                     return Err(self.expected(format!(
@@ -295,6 +381,18 @@ impl<'a, S: Spans> FontReader<'a, S> {
                     )));
                 };
                 let e = match rt.text {
+                    "l" | "c" if SKIP => {
+                        self.lx.consume(rt);
+                        let (n, what) = if rt.text == "l" {
+                            (2, "a coordinate of an 'l x y' record")
+                        } else {
+                            (6, "a coordinate of a 'c x0 y0 x1 y1 x2 y2' record")
+                        };
+                        for _ in 0..n {
+                            self.skip_number(what)?;
+                        }
+                        continue;
+                    }
                     "l" => {
                         self.lx.consume(rt);
                         self.spans.element(rt.offset);
@@ -337,15 +435,31 @@ impl<'a, S: Spans> FontReader<'a, S> {
                 };
                 elements.push(e);
             }
-            contours.push(Contour::new(elements));
+            if !SKIP {
+                contours.push(Contour::new(elements));
+            }
         }
-        let mut glyph = Glyph::new(name, contours);
-        self.glyph_extensions(&mut glyph)?;
-        self.font.glyphs.push(glyph);
-        Ok(())
+        Ok((contours, last_len))
     }
 
-    fn glyph_extensions(&mut self, glyph: &mut Glyph) -> Result<(), Box<ParseError>> {
+    /// Steps over a value that starts like a number (the outline is read in full later).
+    #[inline]
+    fn skip_number(&mut self, what: &str) -> Result<(), Box<ParseError>> {
+        if self.lx.skip_numeric_token() {
+            Ok(())
+        } else {
+            Err(self.expected(what))
+        }
+    }
+
+    /// The keywords after a glyph's records (`n_contours` and `last_len`, the element count of
+    /// its last contour, for messages).
+    fn glyph_extensions(
+        &mut self,
+        glyph: &mut Glyph,
+        n_contours: u32,
+        last_len: usize,
+    ) -> Result<(), Box<ParseError>> {
         loop {
             let Some(t) = self.lx.peek() else {
                 return Ok(());
@@ -427,15 +541,14 @@ impl<'a, S: Spans> FontReader<'a, S> {
                     }
                 }
                 "l" | "c" => {
-                    let last = glyph.contours.last().map_or(0, |c| c.elements.len());
                     return Err(self.lx.error_at(
                         t.offset,
                         t.text.len(),
                         ParseErrorKind::CountMismatch(format!(
                             "glyph '{}' declares {} and its last contour {}, but another record follows: expected '/' and the next glyph name, found '{}'",
                             glyph.name,
-                            plural(glyph.contours.len(), "contour"),
-                            plural(last, "element"),
+                            plural(n_contours as usize, "contour"),
+                            plural(last_len, "element"),
                             t.text
                         )),
                     ));

@@ -95,10 +95,13 @@ pub fn sheet_world(
     let rows = n.div_ceil(cols);
     // One font-wide scale so that relative sizes stay visible: the largest glyph box fits
     // 80% of the glyph area of a cell (1 unit wide, 1 unit tall above a 0.25 label strip).
-    let boxes: Vec<Option<kurbo::Rect>> = font.font.glyphs[first..first + n]
-        .iter()
-        .map(|g| g.bounding_box())
-        .collect();
+    let boxes: Vec<Option<kurbo::Rect>> = (first..first + n)
+        .map(|i| font.glyph(i).map(|g| g.bounding_box()))
+        .collect::<Result<_, _>>()
+        .map_err(|message| RenderError::Font {
+            location: String::new(),
+            message,
+        })?;
     let (mut ymin, mut ymax, mut wmax) = (0.0f64, 0.0f64, 0.0f64);
     for b in boxes.iter().flatten() {
         ymin = ymin.min(b.y0);

@@ -1,31 +1,51 @@
-//! Loaded fonts and encodings, each read once per rendering, with every glyph's prepared figure
-//! built on first use and shared by all its instances.
+//! Loaded fonts and encodings, each read once per rendering. A font file is indexed (names,
+//! metrics, Unicode values, kerning and where each outline is); a glyph's outline is parsed and
+//! its prepared figure built on first use, the figure shared by all the glyph's instances. A
+//! scene that uses 50 glyphs of DejaVu Sans reads 50 of its 2,102 outlines.
 
 use std::collections::HashMap;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
 
-use prismtext_ppf::{Encoding, Font};
+use prismtext_ppf::{Encoding, Font, Glyph, OutlineRef};
 use prismtext_prism::PreparedFigure;
 
 use super::fallback;
 use super::search::SearchPaths;
 
-/// A font with lookup tables and its per-glyph figure cache.
+/// A font with lookup tables and its per-glyph outline and figure caches.
 pub struct LoadedFont {
-    /// The font as parsed.
+    /// The font's glyph names, metrics and Unicode values, and its kerning. For a font read
+    /// from a file the glyphs here have no contours: [`LoadedFont::glyph`] has the outlines.
     pub font: Font,
     /// Where it was read from.
     pub path: PathBuf,
+    /// The file's text and where each glyph's outline is in it (`None`: `font` is complete).
+    source: Option<(String, Vec<OutlineRef>)>,
+    outlines: Vec<OnceLock<Result<Glyph, String>>>,
     by_name: HashMap<String, usize>,
     by_unicode: HashMap<u32, usize>,
     kerning: HashMap<(usize, usize), f64>,
-    figures: Vec<OnceLock<Result<Arc<PreparedFigure>, prismtext_prism::Error>>>,
+    figures: Vec<OnceLock<Result<Arc<PreparedFigure>, String>>>,
 }
 
 impl LoadedFont {
     /// Wraps a parsed font.
     pub fn new(font: Font, path: PathBuf) -> Self {
+        Self::with_source(font, path, None)
+    }
+
+    /// Reads a font file's index; outlines are read when first used.
+    pub fn read(path: &Path) -> Result<Self, String> {
+        let (text, index) = prismtext_ppf::read_ppf_index(path).map_err(|e| e.to_string())?;
+        Ok(Self::with_source(
+            index.font,
+            path.to_path_buf(),
+            Some((text, index.outlines)),
+        ))
+    }
+
+    fn with_source(font: Font, path: PathBuf, source: Option<(String, Vec<OutlineRef>)>) -> Self {
         let mut by_name = HashMap::new();
         let mut by_unicode = HashMap::new();
         for (i, g) in font.glyphs.iter().enumerate() {
@@ -43,9 +63,12 @@ impl LoadedFont {
             }
         }
         let figures = (0..font.glyphs.len()).map(|_| OnceLock::new()).collect();
+        let outlines = (0..font.glyphs.len()).map(|_| OnceLock::new()).collect();
         LoadedFont {
             font,
             path,
+            source,
+            outlines,
             by_name,
             by_unicode,
             kerning,
@@ -78,12 +101,35 @@ impl LoadedFont {
         self.font.glyphs.iter().any(|g| g.advance.is_some())
     }
 
+    /// Glyph `index` with its outline, read on first use (the error names the file, line and
+    /// column).
+    pub fn glyph(&self, index: usize) -> Result<&Glyph, String> {
+        let Some((text, refs)) = &self.source else {
+            return Ok(&self.font.glyphs[index]);
+        };
+        self.outlines[index]
+            .get_or_init(|| {
+                let header = &self.font.glyphs[index];
+                let contours =
+                    prismtext_ppf::read_outline(&self.path, text, refs[index], &header.name)
+                        .map_err(|e| e.to_string())?;
+                Ok(Glyph {
+                    contours,
+                    ..header.clone()
+                })
+            })
+            .as_ref()
+            .map_err(Clone::clone)
+    }
+
     /// The prepared figure of glyph `index`, built on first use.
-    pub fn figure(&self, index: usize) -> Result<Arc<PreparedFigure>, prismtext_prism::Error> {
+    pub fn figure(&self, index: usize) -> Result<Arc<PreparedFigure>, String> {
         self.figures[index]
             .get_or_init(|| {
-                PreparedFigure::new(&self.font.glyphs[index], self.font.info.fill_rule)
+                let g = self.glyph(index)?;
+                PreparedFigure::new(g, self.font.info.fill_rule)
                     .map(Arc::new)
+                    .map_err(|e| e.to_string())
             })
             .clone()
     }
@@ -137,8 +183,7 @@ impl FontLibrary {
         if let Some(f) = self.fonts.get(&key) {
             return Ok(f.clone());
         }
-        let font = prismtext_ppf::read_ppf(path).map_err(|e| e.to_string())?;
-        let f = Arc::new(LoadedFont::new(font, path.to_path_buf()));
+        let f = Arc::new(LoadedFont::read(path)?);
         self.fonts.insert(key, f.clone());
         Ok(f)
     }

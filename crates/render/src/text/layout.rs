@@ -109,7 +109,7 @@ pub fn layout_run(
                 }
             }
         };
-        let g = &font.font.glyphs[index];
+        let g = font.glyph(index)?;
         if metrics {
             if let Some(p) = prev {
                 pen += a * (sx * font.kerning(p, index));
