@@ -456,7 +456,9 @@ const PRE_DEPTH: u32 = 3;
 /// build do not redo the top of the subdivision for every cell. The sub-curves are the very
 /// ones `cubic_touches` would compute (same `subdivide` calls), so the answers are identical.
 struct PieceShape {
-    subs: Vec<CubicBez>,
+    /// The sub-curves, each with its control points' box (`x0, y0, x1, y1`), computed once:
+    /// most cell tests end at that box.
+    subs: Vec<(CubicBez, [f64; 4])>,
     /// [`ctrl_box`] of the piece.
     ctrl: [f64; 4],
 }
@@ -477,7 +479,7 @@ impl PieceShape {
             }
         }
         PieceShape {
-            subs,
+            subs: subs.into_iter().map(|c| (c, cubic_box(&c))).collect(),
             ctrl: ctrl_box(pc),
         }
     }
@@ -497,7 +499,7 @@ impl PieceShape {
         }
         self.subs
             .iter()
-            .any(|&c| cubic_touches(c, c_lo, c_hi, PRE_DEPTH))
+            .any(|(c, b)| cubic_touches_boxed(*c, b, c_lo, c_hi, PRE_DEPTH))
     }
 }
 
@@ -532,12 +534,24 @@ pub(super) fn touches(pc: &Piece, c_lo: Point, c_hi: Point) -> bool {
 /// Whether a cubic may pass through a box: its control points' box (which holds the curve)
 /// overlaps the box, refined by subdivision (conservative: true when undecided).
 fn cubic_touches(c: CubicBez, c_lo: Point, c_hi: Point, depth: u32) -> bool {
+    cubic_touches_boxed(c, &cubic_box(&c), c_lo, c_hi, depth)
+}
+
+/// The box of a cubic's control points, `[x0, y0, x1, y1]`.
+fn cubic_box(c: &CubicBez) -> [f64; 4] {
     let xs = [c.p0.x, c.p1.x, c.p2.x, c.p3.x];
     let ys = [c.p0.y, c.p1.y, c.p2.y, c.p3.y];
-    let x0 = xs.iter().copied().fold(f64::INFINITY, f64::min);
-    let x1 = xs.iter().copied().fold(f64::NEG_INFINITY, f64::max);
-    let y0 = ys.iter().copied().fold(f64::INFINITY, f64::min);
-    let y1 = ys.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    [
+        xs.iter().copied().fold(f64::INFINITY, f64::min),
+        ys.iter().copied().fold(f64::INFINITY, f64::min),
+        xs.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+        ys.iter().copied().fold(f64::NEG_INFINITY, f64::max),
+    ]
+}
+
+/// [`cubic_touches`] with the cubic's [`cubic_box`] given.
+fn cubic_touches_boxed(c: CubicBez, b: &[f64; 4], c_lo: Point, c_hi: Point, depth: u32) -> bool {
+    let [x0, y0, x1, y1] = *b;
     if x0 > c_hi.x || x1 < c_lo.x || y0 > c_hi.y || y1 < c_lo.y {
         return false;
     }
