@@ -32,6 +32,9 @@ pub struct PreparedFigure {
     pub(crate) grid: Option<grid::Grid>,
     /// The coarser grid of the stretch walks (piece lists only).
     pub(crate) walk_grid: Option<grid::Grid>,
+    /// [`PreparedFigure::extent_along`] the x and the y axis: an axis-aligned placement (text
+    /// laid out upright) gets its instances' boxes from these, not from every element.
+    axis_extents: [(f64, f64); 2],
 }
 
 impl PreparedFigure {
@@ -100,7 +103,12 @@ impl PreparedFigure {
             piece_hi,
             grid: None,
             walk_grid: None,
+            axis_extents: [(0.0, 0.0); 2],
         };
+        fig.axis_extents = [
+            fig.extent_over_elements(Vec2::new(1.0, 0.0)),
+            fig.extent_over_elements(Vec2::new(0.0, 1.0)),
+        ];
         fig.grid = grid::Grid::build(&fig);
         fig.walk_grid = grid::Grid::build_walk(&fig);
         Ok(fig)
@@ -198,6 +206,26 @@ impl PreparedFigure {
     /// Exact `(min, max)` of `dir · p` over the outline (em units times |dir|); `(0, 0)` for an
     /// empty figure. Used for tight world boxes of sheared and rotated instances.
     pub fn extent_along(&self, dir: Vec2) -> (f64, f64) {
+        // Along an axis: the axis extent scaled (a monotone map commutes with min and max).
+        let axis = match (dir.x == 0.0, dir.y == 0.0) {
+            (false, true) => Some((dir.x, self.axis_extents[0])),
+            (true, false) => Some((dir.y, self.axis_extents[1])),
+            // Every point projects to 0.
+            (true, true) => return (0.0, 0.0),
+            _ => None,
+        };
+        if let Some((a, (lo, hi))) = axis {
+            return if a > 0.0 {
+                (a * lo, a * hi)
+            } else {
+                (a * hi, a * lo)
+            };
+        }
+        self.extent_over_elements(dir)
+    }
+
+    /// [`PreparedFigure::extent_along`] from every element.
+    fn extent_over_elements(&self, dir: Vec2) -> (f64, f64) {
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;
         let mut add = |p: Point| {
