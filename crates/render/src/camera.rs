@@ -18,6 +18,18 @@ pub struct Camera {
     up: DVec3,
 }
 
+/// The screen coordinate in [-1, 1] (left to right) of image column position `x` (pixels).
+#[inline]
+pub fn screen_x(x: f64, width: u32) -> f64 {
+    2.0 * x / width as f64 - 1.0
+}
+
+/// The screen coordinate in [-1, 1] (bottom to top) of image row position `y` (pixels, down).
+#[inline]
+pub fn screen_y(y: f64, height: u32) -> f64 {
+    1.0 - 2.0 * y / height as f64
+}
+
 impl Camera {
     /// Creates a camera; `None` when the gaze is null, parallel to `up`, or an angle is outside
     /// (0°, 90°).
@@ -57,8 +69,13 @@ impl Camera {
     /// top-left corner of the image and (width, height) the bottom-right one.
     #[inline]
     pub fn ray(&self, x: f64, y: f64, width: u32, height: u32) -> Ray {
-        let sx = 2.0 * x / width as f64 - 1.0;
-        let sy = 1.0 - 2.0 * y / height as f64;
+        self.ray_through(screen_x(x, width), screen_y(y, height))
+    }
+
+    /// The primary ray through screen point (sx, sy) in [-1, 1]² (x right, y up); see
+    /// [`screen_x`] and [`screen_y`].
+    #[inline]
+    pub fn ray_through(&self, sx: f64, sy: f64) -> Ray {
         Ray::new(self.eye, self.forward + self.right * sx + self.up * sy)
     }
 

@@ -3,7 +3,8 @@
 //! square whose corners differ by more than a threshold is split in four, recursively, up to a
 //! depth; the pixel is the area-weighted mean of its squares.
 
-use crate::camera::Camera;
+use crate::camera::{screen_x, screen_y, Camera};
+use crate::geometry::Ray;
 use crate::integrator::{hash64, Integrator, TraceState};
 use crate::material::Rgb;
 
@@ -40,13 +41,19 @@ impl<'w> TileSampler<'_, 'w> {
     #[inline]
     fn sample(&self, x: f64, y: f64, stats: &mut TraceState<'w>) -> Rgb {
         let ray = self.cam.ray(x, y, self.width, self.height);
+        self.sample_ray(&ray, x, y, stats)
+    }
+
+    /// [`TileSampler::sample`] with the camera ray through (x, y) given.
+    #[inline]
+    fn sample_ray(&self, ray: &Ray, x: f64, y: f64, stats: &mut TraceState<'w>) -> Rgb {
         // Seeds only drive the jitter of area lights: without one, no hashing per sample.
         let seed = if self.integrator.uses_seeds() {
             hash64(x.to_bits() ^ hash64(y.to_bits()))
         } else {
             0
         };
-        self.integrator.trace_primary(&ray, seed, stats)
+        self.integrator.trace_primary(ray, seed, stats)
     }
 
     /// Renders the pixels `[x0, x1) × [y0, y1)`, row-major.
@@ -54,9 +61,17 @@ impl<'w> TileSampler<'_, 'w> {
         let (tw, th) = ((x1 - x0) as usize, (y1 - y0) as usize);
         let mut out = Vec::with_capacity(tw * th);
         if self.aa.level == 0 {
+            // Screen coordinates once per column and row: two divisions fewer per ray (the
+            // same expressions, so the same rays).
+            let sxs: Vec<f64> = (x0..x1)
+                .map(|x| screen_x(x as f64 + 0.5, self.width))
+                .collect();
             for y in y0..y1 {
-                for x in x0..x1 {
-                    out.push(self.sample(x as f64 + 0.5, y as f64 + 0.5, stats));
+                let fy = y as f64 + 0.5;
+                let sy = screen_y(fy, self.height);
+                for (x, &sx) in (x0..x1).zip(&sxs) {
+                    let ray = self.cam.ray_through(sx, sy);
+                    out.push(self.sample_ray(&ray, x as f64 + 0.5, fy, stats));
                 }
             }
             return out;
