@@ -55,7 +55,23 @@ impl<'a> Nearest<'a> {
             }
         };
         if better {
-            self.best = Some(h);
+            // Field by field through `black_box`: the callee stored the hit in 8-byte pieces,
+            // and the 16-byte moves of a plain copy (LLVM merges field copies back into them)
+            // cannot be forwarded from those stores and stall.
+            use std::hint::black_box as opaque;
+            self.best = Some(Hit {
+                t: opaque(h.t),
+                entering: h.entering,
+                flipped: h.flipped,
+                leaf: opaque(h.leaf),
+                xf: opaque(h.xf),
+                local: crate::shape::LocalHit {
+                    a: h.local.a,
+                    b: h.local.b,
+                    u: opaque(h.local.u),
+                    v: opaque(h.local.v),
+                },
+            });
         }
     }
 
