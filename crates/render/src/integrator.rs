@@ -322,13 +322,15 @@ impl<'w> Integrator<'w> {
         let dir = ray.dir.normalize();
         let view = -dir;
         // Which side the ray arrives from, by the geometric normal (robust for open surfaces).
-        let from_outside = s.ng.dot(dir) < 0.0;
+        // Signs from the ray's own direction: the unit one waits on a square root and a
+        // division, and only specular light and secondary rays need it.
+        let from_outside = s.ng.dot(ray.dir) < 0.0;
         // Normals facing the viewer (RTrace normal mode 0).
         // By a sign factor rather than a select: a select copies the vectors through memory
         // whole, just after `surface` stored them in pieces (a store-forwarding stall).
         let side = if from_outside { 1.0 } else { -1.0 };
         let (ng, mut ns) = (s.ng * side, s.ns * side);
-        if ns.dot(view) < 0.0 {
+        if ns.dot(ray.dir) > 0.0 {
             ns = ng;
         }
 
