@@ -515,8 +515,12 @@ impl<'w> Integrator<'w> {
         if ndl.is_nan() || ndl <= 0.0 {
             return None;
         }
-        let att = world.attenuation.factor(dist);
-        let fall = Rgb::ONE - light.attenuated * (1.0 - att);
+        // (A light without fall-off skips the fall-off's division.)
+        let fall = if light.attenuated == Rgb::ZERO {
+            Rgb::ONE
+        } else {
+            Rgb::ONE - light.attenuated * (1.0 - world.attenuation.factor(dist))
+        };
         let k = at.k;
         let mut c = k.diffuse * ndl;
         if at.has_spec {
