@@ -71,11 +71,7 @@ impl<'w> TileSampler<'_, 'w> {
                 let sy = screen_y(fy, self.height);
                 for (x, &sx) in (x0..x1).zip(&sxs) {
                     let ray = self.cam.ray_through(sx, sy);
-                    let c = self.sample_ray(&ray, x as f64 + 0.5, fy, stats);
-                    // Component by component through `black_box`: the colour was just stored
-                    // in 8-byte pieces, and a plain copy's 16-byte loads stall on them.
-                    use std::hint::black_box as opaque;
-                    out.push(Rgb::new(opaque(c.x), opaque(c.y), opaque(c.z)));
+                    out.push(self.sample_ray(&ray, x as f64 + 0.5, fy, stats));
                 }
             }
             return out;
