@@ -173,7 +173,9 @@ impl Aabb {
         }
         // Pad the exit by a few ulps: the slab computation rounds, and a ray grazing a face
         // must not miss a box whose contents it touches.
-        let t1 = t1 + t1.abs() * 4.0 * f64::EPSILON;
+        // (One multiplication: 4 and EPSILON are powers of two, so `|t1| * 4 * EPSILON` is
+        // exactly `|t1| * (4 EPSILON)`.)
+        let t1 = t1 + t1.abs() * (4.0 * f64::EPSILON);
         (t0 <= t1).then_some((t0, t1))
     }
 }
