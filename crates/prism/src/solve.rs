@@ -25,30 +25,33 @@ impl Cubic {
         ((c[3] * s + c[2]) * s + c[1]) * s + c[0]
     }
 
-    /// Value at `s` in Estrin's form (see [`Cubic::eval_d`]).
+    /// Value at `s` in Estrin's form (see [`Cubic::eval_dd`]).
     #[inline]
     pub fn eval_estrin(&self, s: f64) -> f64 {
         let c = &self.0;
         (c[1] * s + c[0]) + (c[3] * s + c[2]) * (s * s)
     }
 
-    /// Value and derivative at `s`, in Estrin's form: the Newton loop is a chain of dependent
-    /// evaluations, and this shortens the chain of each (Horner: 6 dependent operations).
+    /// Value and first two derivatives at `s`, in Estrin's form: the root loop is a chain of
+    /// dependent evaluations, and this shortens the chain of each (Horner: 6 dependent
+    /// operations).
     #[inline]
-    pub fn eval_d(&self, s: f64) -> (f64, f64) {
+    pub fn eval_dd(&self, s: f64) -> (f64, f64, f64) {
         let c = &self.0;
         let s2 = s * s;
         let f = (c[1] * s + c[0]) + (c[3] * s + c[2]) * s2;
         let d = (2.0 * c[2] * s + c[1]) + 3.0 * c[3] * s2;
-        (f, d)
+        let dd = 2.0 * c[2] + 6.0 * c[3] * s;
+        (f, d, dd)
     }
 }
 
-/// Stop right after a Newton step that moved the parameter by less than this. Parameters live in
-/// [0, 1] (relative to the piece). Newton's error after a step is about `|f''/2f'|·step²`, so
-/// after a step below 1e-7 the remaining error is ~1e-14 times a factor that only becomes large
-/// for nearly tangent crossings (whose ray distance is ill-conditioned anyway).
-const STEP_TOL: f64 = 1e-7;
+/// A root is accepted after a Halley step whose predicted error is below this (`n³` times the
+/// derivatives' ratios, `n` the Newton step `|f/f'|`; see [`bracketed_root`]). Parameters live in [0, 1]
+/// (relative to the piece). Newton's method was stopped after a step below 1e-7, an error of
+/// about `|f''/2f'|·1e-14`, one evaluation later for the common roots; this bound does not grow
+/// with the ratios (nearly tangent crossings take more steps instead).
+const HALLEY_ERROR: f64 = 1e-14;
 /// Bracket halvings cap the work even when Newton misbehaves.
 const MAX_ITERS: u32 = 80;
 
@@ -78,7 +81,7 @@ pub(crate) fn bracketed_root(
     let mut iters = 0;
     while iters < MAX_ITERS {
         iters += 1;
-        let (v, dv) = f.eval_d(s);
+        let (v, dv, ddv) = f.eval_dd(s);
         if v == 0.0 {
             return (s, iters);
         }
@@ -87,12 +90,21 @@ pub(crate) fn bracketed_root(
         let (sb, lb, hb) = (s.to_bits(), lo.to_bits(), hi.to_bits());
         lo = f64::from_bits((sb & m) | (lb & !m));
         hi = f64::from_bits((hb & m) | (sb & !m));
-        let newton = s - v / dv;
-        if newton > lo && newton < hi {
-            let step = (newton - s).abs();
-            s = newton;
-            // Only a Newton step says how close we are (bisection steps do not).
-            if step <= STEP_TOL {
+        // Halley's step (cubic convergence: one evaluation fewer per root than Newton's).
+        let halley = s - 2.0 * v * dv / (2.0 * dv * dv - v * ddv);
+        if halley > lo && halley < hi {
+            // Stop after this step when its predicted error is below HALLEY_ERROR: Halley's
+            // error after a step from distance `n = |f/f'|` is about
+            // `|f''²/4f'² − f'''/6f'|·n³` (f''' = 6 c3 for a cubic); bounded by the sum of the
+            // two terms' sizes and without a division:
+            // `(f''² + 4 |c3| |f'|)·|f|³ <= 4 HALLEY_ERROR |f'|⁵`. Near a double root the
+            // first term is large and the test waits; near an inflection the second decides.
+            let (av, adv) = (v.abs(), dv.abs());
+            let curvature = ddv * ddv + 4.0 * f.0[3].abs() * adv;
+            let close = curvature * (av * av * av)
+                <= (4.0 * HALLEY_ERROR) * (adv * adv) * (adv * adv) * adv;
+            s = halley;
+            if close {
                 break;
             }
         } else {
@@ -146,6 +158,59 @@ mod tests {
         let (r, it) = bracketed_root(&f, 0.0, 1.0, f.eval(0.0), f.eval(1.0));
         assert!((r - 0.3).abs() < 1e-15, "{r}");
         assert!(it < 10);
+    }
+
+    /// Random cubics on random monotone brackets: the root agrees with bisection to the
+    /// last bits (within the evaluation's rounding divided by the slope there), so the early
+    /// stop never stops far from the root.
+    #[test]
+    fn bracketed_root_agrees_with_bisection_on_random_cubics() {
+        let mut x = 0x9E37_79B9_7F4A_7C15u64;
+        let mut unit = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            (x >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut checked, mut worst) = (0, 0.0f64);
+        while checked < 100_000 {
+            let h = [0; 4].map(|_| unit() * 2.0 - 1.0);
+            let f = Cubic::from_bernstein(h);
+            // A monotone interval of f on [0, 1] with a sign change: between the roots of f'.
+            let c = f.0;
+            let (r, n) = quadratic_roots(3.0 * c[3], 2.0 * c[2], c[1]);
+            let mut cuts = vec![0.0];
+            cuts.extend(r[..n].iter().copied().filter(|&t| t > 0.0 && t < 1.0));
+            cuts.push(1.0);
+            for w in cuts.windows(2) {
+                let (lo, hi) = (w[0], w[1]);
+                let (f_lo, f_hi) = (f.eval(lo), f.eval(hi));
+                if (f_lo >= 0.0) == (f_hi >= 0.0) {
+                    continue;
+                }
+                let (root, _) = bracketed_root(&f, lo, hi, f_lo, f_hi);
+                // Bisection by the same class predicate, to adjacent floats.
+                let (mut a, mut b) = (lo, hi);
+                loop {
+                    let m = 0.5 * (a + b);
+                    if m <= a || m >= b {
+                        break;
+                    }
+                    if (f.eval(m) >= 0.0) == (f_lo >= 0.0) {
+                        a = m;
+                    } else {
+                        b = m;
+                    }
+                }
+                let slope = f.eval_dd(a).1.abs();
+                let allowed = 1e-13 + 1e-15 / slope;
+                let err = (root - a).abs();
+                assert!(err <= allowed, "{h:?} on [{lo}, {hi}]: {root} vs {a}");
+                worst = worst.max(err / allowed);
+                checked += 1;
+            }
+        }
+        assert!(worst <= 1.0);
     }
 
     #[test]
