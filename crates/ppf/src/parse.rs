@@ -164,13 +164,25 @@ pub fn parse_outline(
     name: &str,
 ) -> Result<Vec<Contour>, Box<ParseError>> {
     let mut r = FontReader::new(src, ());
+    // (An `OutlineRef` from another text must fail, not panic in the lexer.)
+    let mismatch = |r: &FontReader<'_, ()>, offset: usize| {
+        r.lx.error_at(
+            offset,
+            1,
+            ParseErrorKind::CountMismatch(format!(
+                "the outline of glyph '{name}' is not where the index found it ({} contours at \
+                 byte {}): the text is not the one indexed",
+                at.contours, at.offset
+            )),
+        )
+    };
+    if !src.is_char_boundary(at.offset) {
+        return Err(mismatch(&r, 0));
+    }
     r.lx.pos = at.offset;
-    let (n, _) = r.count(|| format!("the number of contours of glyph '{name}'"))?;
+    let (n, off) = r.count(|| format!("the number of contours of glyph '{name}'"))?;
     if n != at.contours {
-        return Err(r.expected(format!(
-            "{} contours for glyph '{name}', as the index read",
-            at.contours
-        )));
+        return Err(mismatch(&r, off));
     }
     Ok(r.outline::<false>(name, n)?.0)
 }

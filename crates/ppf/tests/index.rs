@@ -144,3 +144,21 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn an_outline_ref_for_another_text_is_an_error_not_a_panic() {
+    let index = index_ppf(GOOD).unwrap();
+    let other = "/é\n0\n";
+    for &at in &index.outlines {
+        let mut far = at;
+        far.offset = other.len() + 10;
+        assert!(parse_outline(other, far, "B").is_err());
+        let mut inside = at;
+        inside.offset = 2; // inside the two bytes of 'é'
+        assert!(parse_outline(other, inside, "B").is_err());
+        let mut wrong = at;
+        wrong.contours += 1;
+        let e = parse_outline(GOOD, wrong, "B").unwrap_err();
+        assert!(e.to_string().contains("not the one indexed"), "{e}");
+    }
+}

@@ -103,31 +103,22 @@ pub(crate) fn intersect_local<S: Sink>(
         sink.count(|s| s.rays_rejected_early += 1);
         return;
     }
-    let (lo_part, hi_part) = cap_parts(down);
-    let start_cap = t_lo > t_min && t_lo < t_max;
-    let end_cap = t_hi < t_max && t_hi > t_min;
     let o2 = Point::new(o.x, o.y);
     let m = d.x.abs().max(d.y.abs());
+    let caps = Caps {
+        t_lo,
+        t_hi,
+        down,
+        start_cap: t_lo > t_min && t_lo < t_max,
+        end_cap: t_hi < t_max && t_hi > t_min,
+        lambda: (a * m, b * m),
+    };
     if m == 0.0 {
-        // Step 2 degenerates: the projection of the ray is the point o2.
+        // Step 2 degenerates: the projection of the ray is the point o2: inside the prism
+        // between the caps, or never.
         sink.count(|s| s.rays_point_projection += 1);
-        if fig.contains_2d(o2) {
-            if start_cap
-                && !emit(Hit {
-                    t: t_lo,
-                    entering: true,
-                    part: lo_part,
-                })
-            {
-                return;
-            }
-            if end_cap {
-                emit(Hit {
-                    t: t_hi,
-                    entering: false,
-                    part: hi_part,
-                });
-            }
+        if fig.contains_2d(o2) && entry_cap(&caps, true, &mut emit) {
+            exit_cap(&caps, &mut emit);
         }
         return;
     }
@@ -148,14 +139,6 @@ pub(crate) fn intersect_local<S: Sink>(
         if let Some(grid) = &fig.grid {
             let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);
             let eta_g = 1.5 * grid.eta + 1e-12 * line.g_a.abs();
-            let caps = Caps {
-                t_lo,
-                t_hi,
-                down,
-                start_cap,
-                end_cap,
-                lambda: (a * m, b * m),
-            };
             if let Some(w) = grid.winding(fig, p_a, &line, eta_g, sink) {
                 sink.count(|s| s.rays_grid_winding += 1);
                 stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
@@ -204,14 +187,7 @@ pub(crate) fn intersect_local<S: Sink>(
     let mut w = to_forward(w_raw, forward, &mut buf);
     let mut inside = fill.is_inside(w);
     // Inside at the entry cap: that is the first hit, whatever lies beyond.
-    if inside
-        && start_cap
-        && !emit(Hit {
-            t: t_lo,
-            entering: true,
-            part: lo_part,
-        })
-    {
+    if !entry_cap(&caps, inside, &mut emit) {
         return;
     }
     if nearest && !buf.as_mut_slice().is_empty() {
@@ -228,27 +204,10 @@ pub(crate) fn intersect_local<S: Sink>(
         w = to_forward(w_raw, forward, &mut buf);
         inside = fill.is_inside(w);
     }
-    // Step 4: sort by distance.
+    // Step 4: sort by distance; step 5: walk.
     let xs = buf.as_mut_slice();
     sort_by_g(xs);
-    // Step 5: walk.
-    let mut i = 0;
-    while i < xs.len() {
-        let (next, hit) = group_flip(fig, xs, i, &mut w, &mut inside, k);
-        i = next;
-        if let Some(hit) = hit {
-            if !emit(hit) {
-                return;
-            }
-        }
-    }
-    if inside && end_cap {
-        emit(Hit {
-            t: t_hi,
-            entering: false,
-            part: hi_part,
-        });
-    }
+    walk_crossings(fig, xs, w, inside, k, &caps, &mut emit);
 }
 
 /// The ray's parameter range between the cap planes `w = 0` and `w = 1` (ordered), from its
@@ -393,7 +352,15 @@ fn walk_crossings(
             }
         }
     }
-    if inside && caps.end_cap {
+    if inside {
+        exit_cap(caps, emit);
+    }
+}
+
+/// Emits the exit cap's hit (the ray is inside at the stretch's end), if the cap is in range.
+#[inline(always)]
+fn exit_cap(caps: &Caps, emit: &mut impl FnMut(Hit) -> bool) {
+    if caps.end_cap {
         emit(Hit {
             t: caps.t_hi,
             entering: false,

@@ -1,6 +1,6 @@
 //! Root finding for the fast path: a bracketed solve on an interval where the polynomial is
-//! monotone (Newton's method safeguarded by bisection, after Yuksel 2022), and the real roots
-//! of the quadratic derivative that cut a cubic into such intervals.
+//! monotone (Halley's method safeguarded by bisection; after Yuksel 2022, who used Newton's),
+//! and the real roots of the quadratic derivative that cut a cubic into such intervals.
 
 /// Cubic in power basis, `c[0] + c[1] s + c[2] s² + c[3] s³`.
 #[derive(Clone, Copy, Debug)]
@@ -47,12 +47,12 @@ impl Cubic {
 }
 
 /// A root is accepted after a Halley step whose predicted error is below this (`n³` times the
-/// derivatives' ratios, `n` the Newton step `|f/f'|`; see [`bracketed_root`]). Parameters live in [0, 1]
-/// (relative to the piece). Newton's method was stopped after a step below 1e-7, an error of
-/// about `|f''/2f'|·1e-14`, one evaluation later for the common roots; this bound does not grow
-/// with the ratios (nearly tangent crossings take more steps instead).
+/// derivatives' ratios, `n` the Newton step `|f/f'|`; see [`bracketed_root`]). Parameters
+/// live in [0, 1] (relative to the piece). Newton's method was stopped after a step below
+/// 1e-7, an error of about `|f''/2f'|·1e-14`, one evaluation later for the common roots; this
+/// bound does not grow with the ratios (nearly tangent crossings take more steps instead).
 const HALLEY_ERROR: f64 = 1e-14;
-/// Bracket halvings cap the work even when Newton misbehaves.
+/// Bracket halvings cap the work even when Halley's steps misbehave.
 const MAX_ITERS: u32 = 80;
 
 /// A root of `f` in `[lo, hi]` given the classes (`f >= 0`) of its end values differ; the end

@@ -11,7 +11,7 @@ use common::*;
 use kurbo::Point;
 use prismtext_ppf::{FillRule, Glyph};
 use prismtext_prism::{
-    DVec3, FastStats, Hit, HitPart, Placement, PreparedFigure, PrismInstance, Ray,
+    Aabb, DVec3, FastStats, Hit, HitPart, Placement, PreparedFigure, PrismInstance, Ray,
 };
 
 /// The inside state on the open stretch between consecutive crossings agrees with the oracle
@@ -78,6 +78,25 @@ fn placements() -> [Placement; 3] {
     [simple_placement(1.0, 0.3), oblique_placement(), sheared]
 }
 
+/// Calls `f` with every glyph's instance under each of [`placements`] (non-empty boxes only),
+/// with the placement and the instance's box.
+fn for_each_instance(
+    glyphs: &[Glyph],
+    fill: FillRule,
+    mut f: impl FnMut(&Glyph, &PrismInstance, &Placement, Aabb),
+) {
+    for glyph in glyphs {
+        let fig = Arc::new(PreparedFigure::new(glyph, fill).unwrap());
+        for p in placements() {
+            let inst = PrismInstance::new(fig.clone(), p).unwrap();
+            let b = inst.bounds();
+            if !b.is_empty() {
+                f(glyph, &inst, &p, b);
+            }
+        }
+    }
+}
+
 fn run(rays_per_glyph: usize, fill: FillRule, seed: u64) -> (u64, u64) {
     let mut totals = (0, 0);
     for name in TEST_FONTS {
@@ -101,90 +120,75 @@ fn run_font(
     let mut rng = Rng(seed);
     let mut rays = 0u64;
     let mut decided = 0u64;
-    {
-        for glyph in glyphs {
-            let fig = Arc::new(PreparedFigure::new(glyph, fill).unwrap());
-            for p in placements() {
-                let inst = PrismInstance::new(fig.clone(), p).unwrap();
-                let b = inst.bounds();
-                if b.is_empty() {
-                    continue;
+    for_each_instance(glyphs, fill, |glyph, inst, p, b| {
+        for k in 0..rays_per_glyph {
+            let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+            let mut dir = rng.unit();
+            if k % 5 == 0 {
+                // Parallel to the caps.
+                dir = dir - p.z_axis * (dir.dot(p.z_axis) / p.z_axis.length_squared());
+            }
+            let ray = Ray::new(target, dir);
+            rays += 1;
+            let (all, n) = checked_crossings(name, inst, glyph, &ray);
+            decided += n as u64;
+            // Same crossings when the range starts at the origin.
+            let mut fwd = Vec::new();
+            inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut fwd);
+            let tail: Vec<&Hit> = all.iter().filter(|h| h.t > 0.0).collect();
+            assert_eq!(
+                tail.len(),
+                fwd.len(),
+                "{name} /{} {ray:?}\n{all:?}\n{fwd:?}",
+                glyph.name
+            );
+            for (x, y) in tail.iter().zip(&fwd) {
+                assert!(x.entering == y.entering && (x.t - y.t).abs() <= 1e-12 * (1.0 + x.t.abs()));
+            }
+            // From inside, the first crossing leaves.
+            if let Some(first) = fwd.first() {
+                let inside = all.iter().filter(|h| h.t <= 0.0).count() % 2 == 1;
+                assert_eq!(first.entering, !inside);
+            }
+            assert_eq!(
+                inst.intersect(&ray, 0.0, f64::INFINITY),
+                fwd.first().copied()
+            );
+            // The shadow-ray question agrees.
+            assert_eq!(
+                inst.occluded(&ray, 0.0, f64::INFINITY),
+                !fwd.is_empty(),
+                "{name} /{} {ray:?}",
+                glyph.name
+            );
+            // Any window (t1, t2) sees exactly the crossings inside it.
+            if all.len() >= 2 {
+                let t1 = all[0].t + (all[1].t - all[0].t) * rng.f64();
+                let t2 = t1 + (all[all.len() - 1].t - t1) * rng.f64();
+                let mut win = Vec::new();
+                inst.intersect_all(&ray, t1, t2, &mut win);
+                let want: Vec<&Hit> = all.iter().filter(|h| h.t > t1 && h.t < t2).collect();
+                assert_eq!(
+                    win.len(),
+                    want.len(),
+                    "window ({t1}, {t2}) {ray:?}\n{all:?}\n{win:?}"
+                );
+                for (x, y) in win.iter().zip(&want) {
+                    assert!(
+                        x.entering == y.entering && (x.t - y.t).abs() <= 1e-12 * (1.0 + y.t.abs())
+                    );
                 }
-                for k in 0..rays_per_glyph {
-                    let target =
-                        b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
-                    let mut dir = rng.unit();
-                    if k % 5 == 0 {
-                        // Parallel to the caps.
-                        dir = dir - p.z_axis * (dir.dot(p.z_axis) / p.z_axis.length_squared());
-                    }
-                    let ray = Ray::new(target, dir);
-                    rays += 1;
-                    let (all, n) = checked_crossings(name, &inst, glyph, &ray);
-                    decided += n as u64;
-                    // Same crossings when the range starts at the origin.
-                    let mut fwd = Vec::new();
-                    inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut fwd);
-                    let tail: Vec<&Hit> = all.iter().filter(|h| h.t > 0.0).collect();
-                    assert_eq!(
-                        tail.len(),
-                        fwd.len(),
-                        "{name} /{} {ray:?}\n{all:?}\n{fwd:?}",
-                        glyph.name
-                    );
-                    for (x, y) in tail.iter().zip(&fwd) {
-                        assert!(
-                            x.entering == y.entering
-                                && (x.t - y.t).abs() <= 1e-12 * (1.0 + x.t.abs())
-                        );
-                    }
-                    // From inside, the first crossing leaves.
-                    if let Some(first) = fwd.first() {
-                        let inside = all.iter().filter(|h| h.t <= 0.0).count() % 2 == 1;
-                        assert_eq!(first.entering, !inside);
-                    }
-                    assert_eq!(
-                        inst.intersect(&ray, 0.0, f64::INFINITY),
-                        fwd.first().copied()
-                    );
-                    // The shadow-ray question agrees.
-                    assert_eq!(
-                        inst.occluded(&ray, 0.0, f64::INFINITY),
-                        !fwd.is_empty(),
-                        "{name} /{} {ray:?}",
-                        glyph.name
-                    );
-                    // Any window (t1, t2) sees exactly the crossings inside it.
-                    if all.len() >= 2 {
-                        let t1 = all[0].t + (all[1].t - all[0].t) * rng.f64();
-                        let t2 = t1 + (all[all.len() - 1].t - t1) * rng.f64();
-                        let mut win = Vec::new();
-                        inst.intersect_all(&ray, t1, t2, &mut win);
-                        let want: Vec<&Hit> = all.iter().filter(|h| h.t > t1 && h.t < t2).collect();
-                        assert_eq!(
-                            win.len(),
-                            want.len(),
-                            "window ({t1}, {t2}) {ray:?}\n{all:?}\n{win:?}"
-                        );
-                        for (x, y) in win.iter().zip(&want) {
-                            assert!(
-                                x.entering == y.entering
-                                    && (x.t - y.t).abs() <= 1e-12 * (1.0 + y.t.abs())
-                            );
-                        }
-                        let near = inst.intersect(&ray, t1, t2);
-                        assert_eq!(near.map(|h| h.entering), want.first().map(|h| h.entering));
-                        assert_eq!(inst.occluded(&ray, t1, t2), !want.is_empty());
-                        // A segment between two points of the ray, as shadow rays are.
-                        let (s1, s2) = (t1 - 0.3 * rng.f64(), t2 + 0.3 * rng.f64());
-                        let mut seg = Vec::new();
-                        inst.intersect_all(&ray, s1, s2, &mut seg);
-                        assert_eq!(inst.occluded(&ray, s1, s2), !seg.is_empty());
-                    }
-                }
+                let near = inst.intersect(&ray, t1, t2);
+                assert_eq!(near.map(|h| h.entering), want.first().map(|h| h.entering));
+                assert_eq!(inst.occluded(&ray, t1, t2), !want.is_empty());
+                // A segment between two points of the ray, as shadow rays are.
+                let (s1, s2) = (t1 - 0.3 * rng.f64(), t2 + 0.3 * rng.f64());
+                let mut seg = Vec::new();
+                inst.intersect_all(&ray, s1, s2, &mut seg);
+                assert_eq!(inst.occluded(&ray, s1, s2), !seg.is_empty());
             }
         }
-    }
+    });
     (rays, decided)
 }
 
@@ -193,45 +197,37 @@ fn run_font(
 fn from_the_walls(glyphs: &[Glyph], fill: FillRule, seed: u64) -> (u64, u64) {
     let mut rng = Rng(seed);
     let (mut rays, mut stats) = (0u64, FastStats::default());
-    for glyph in glyphs {
-        let fig = Arc::new(PreparedFigure::new(glyph, fill).unwrap());
-        for p in placements() {
-            let inst = PrismInstance::new(fig.clone(), p).unwrap();
-            let b = inst.bounds();
-            if b.is_empty() {
-                continue;
-            }
-            for _ in 0..4 {
-                let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
-                let u = rng.unit();
-                let probe = Ray::new(target - u * 10.0, u);
-                let mut hits = Vec::new();
-                inst.intersect_all(&probe, f64::NEG_INFINITY, f64::INFINITY, &mut hits);
-                for h in hits
-                    .iter()
-                    .filter(|h| matches!(h.part, HitPart::Side { .. }))
-                {
-                    let ray = Ray::new(probe.at(h.t), rng.unit());
-                    rays += 1;
-                    let mut all = Vec::new();
-                    inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut all);
-                    // From a point on the wall the first crossing may be the wall itself
-                    // (rounding); the rest must pair up and agree with the oracle.
-                    let (full, _) = checked_crossings("", &inst, glyph, &ray);
-                    let near = inst.intersect_with_stats(&ray, 0.0, f64::INFINITY, &mut stats);
-                    assert_eq!(near, all.first().copied(), "/{} {ray:?}", glyph.name);
-                    assert_eq!(inst.occluded(&ray, 0.0, f64::INFINITY), !all.is_empty());
-                    let tail: Vec<&Hit> = full.iter().filter(|h| h.t > 0.0).collect();
-                    assert_eq!(
-                        tail.len(),
-                        all.len(),
-                        "/{} {ray:?}\n{full:?}\n{all:?}",
-                        glyph.name
-                    );
-                }
+    for_each_instance(glyphs, fill, |glyph, inst, _, b| {
+        for _ in 0..4 {
+            let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+            let u = rng.unit();
+            let probe = Ray::new(target - u * 10.0, u);
+            let mut hits = Vec::new();
+            inst.intersect_all(&probe, f64::NEG_INFINITY, f64::INFINITY, &mut hits);
+            for h in hits
+                .iter()
+                .filter(|h| matches!(h.part, HitPart::Side { .. }))
+            {
+                let ray = Ray::new(probe.at(h.t), rng.unit());
+                rays += 1;
+                let mut all = Vec::new();
+                inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut all);
+                // From a point on the wall the first crossing may be the wall itself
+                // (rounding); the rest must pair up and agree with the oracle.
+                let (full, _) = checked_crossings("", inst, glyph, &ray);
+                let near = inst.intersect_with_stats(&ray, 0.0, f64::INFINITY, &mut stats);
+                assert_eq!(near, all.first().copied(), "/{} {ray:?}", glyph.name);
+                assert_eq!(inst.occluded(&ray, 0.0, f64::INFINITY), !all.is_empty());
+                let tail: Vec<&Hit> = full.iter().filter(|h| h.t > 0.0).collect();
+                assert_eq!(
+                    tail.len(),
+                    all.len(),
+                    "/{} {ray:?}\n{full:?}\n{all:?}",
+                    glyph.name
+                );
             }
         }
-    }
+    });
     (rays, stats.rays_grid_winding_at_end)
 }
 

@@ -244,14 +244,7 @@ impl Grid {
             // Farther than eta from every piece (NaN lands here too, and is caught later).
             return if p.is_finite() { Some(0) } else { None };
         }
-        // Sub-cell coordinates (times SUB, a power of two: the cell index is the same as
-        // without the sub-cells).
-        let jx = (((p.x - self.lo.x) * self.inv_sub_cell.x) as u32).min(self.nx * SUB - 1);
-        let jy = (((p.y - self.lo.y) * self.inv_sub_cell.y) as u32).min(self.ny * SUB - 1);
-        let (ix, iy) = (jx / SUB, jy / SUB);
-        let k = (iy * self.nx + ix) as usize;
-        let cell = self.cells[k];
-        let code = (cell.sub >> (2 * ((jy % SUB) * SUB + jx % SUB))) & 3;
+        let (ix, iy, k, code) = self.sub_cell(p);
         if code != SUB_PIECES {
             return Some(sub_winding(code));
         }
@@ -492,11 +485,22 @@ impl Grid {
         if !((p.x >= self.lo.x) & (p.x < self.hi.x) & (p.y >= self.lo.y) & (p.y < self.hi.y)) {
             return false; // (NaN too)
         }
+        let code = self.sub_cell(p).3;
+        code == SUB_ONE || code == SUB_MINUS_ONE
+    }
+
+    /// The cell `(ix, iy)` holding `p` (clamped to the grid), its index in `cells`, and the
+    /// code of `p`'s sub-cell.
+    #[inline(always)]
+    fn sub_cell(&self, p: Point) -> (u32, u32, usize, u32) {
+        // Sub-cell coordinates (times SUB, a power of two: the cell index is the same as
+        // without the sub-cells).
         let jx = (((p.x - self.lo.x) * self.inv_sub_cell.x) as u32).min(self.nx * SUB - 1);
         let jy = (((p.y - self.lo.y) * self.inv_sub_cell.y) as u32).min(self.ny * SUB - 1);
-        let k = ((jy / SUB) * self.nx + jx / SUB) as usize;
+        let (ix, iy) = (jx / SUB, jy / SUB);
+        let k = (iy * self.nx + ix) as usize;
         let code = (self.cells[k].sub >> (2 * ((jy % SUB) * SUB + jx % SUB))) & 3;
-        code == SUB_ONE || code == SUB_MINUS_ONE
+        (ix, iy, k, code)
     }
 }
 
