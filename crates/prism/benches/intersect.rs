@@ -139,6 +139,21 @@ fn run_fast(w: &Workload) -> usize {
     n
 }
 
+/// The part of a ray–prism test that no method can skip: the ray mapped to the local frame and
+/// cut by the cap planes (the reference does the same). A floor for both implementations.
+fn run_floor(w: &Workload) -> usize {
+    let mut n = 0;
+    for r in &w.rays {
+        let l = w.inst.frame().ray(black_box(r));
+        let (o, d) = (l.origin, l.dir);
+        let (t0, t1) = (-o.z / d.z, (1.0 - o.z) / d.z);
+        let (lo, hi) = if t0 < t1 { (t0, t1) } else { (t1, t0) };
+        black_box((o.x, o.y, d.x, d.y));
+        n += (black_box(lo) < black_box(hi)) as usize;
+    }
+    n
+}
+
 fn run_ref(w: &Workload, s: &mut Scratch) -> usize {
     let mut n = 0;
     for r in &w.rays {
@@ -195,18 +210,23 @@ fn summary() {
             println!("SKIPPED: {name} not found");
             continue;
         };
-        let ws = workloads(&f, kind);
+        let mut ws = workloads(&f, kind);
+        if let Ok(g) = std::env::var("PRISM_BENCH_GLYPH") {
+            ws.retain(|w| w.name == g);
+        }
         let bytes: usize = ws.iter().map(|w| w.inst.figure().memory_bytes()).sum();
         let pieces: usize = ws.iter().map(|w| w.inst.figure().piece_count()).sum();
         let elements: usize = f.glyphs.iter().map(|g| g.element_count()).sum();
         let mut fast = Vec::new();
         let mut slow = Vec::new();
         let mut ratios = Vec::new();
+        let mut floor = Vec::new();
         let mut scratch = Scratch::paper();
         let timed = std::env::var("PRISM_BENCH_NO_TIMING").is_err();
         for w in ws.iter().filter(|_| timed) {
             let a = ns_per_ray(w.rays.len(), || run_fast(w));
             let b = ns_per_ray(w.rays.len(), || run_ref(w, &mut scratch));
+            floor.push(ns_per_ray(w.rays.len(), || run_floor(w)));
             fast.push(a);
             slow.push(b);
             ratios.push(b / a);
@@ -252,6 +272,10 @@ fn summary() {
             median(ratios)
         );
         println!(
+            "  floor (world -> local map and cap slab alone, which both methods do): median {:.1} ns/ray",
+            median(floor)
+        );
+        println!(
             "  memory: {:.0} bytes per prepared glyph (mean); {:.1} elements -> {:.1} monotone pieces per glyph",
             bytes as f64 / ws.len() as f64,
             elements as f64 / f.glyphs.len() as f64,
@@ -268,7 +292,7 @@ fn summary() {
         );
         let pt = fs.pieces_tested as f64;
         println!(
-            "  fast path per ray: {:.1} runs tested ({:.1} culled by side, {:.1} by range, {:.1} sign-only), {:.1} pieces examined of {:.1}; of examined pieces: hull-rejected {:.1}%, resolved by range without solving {:.1}%, solved {:.1}% ({:.2} roots/ray, {:.1} iterations/root); rays rejected before the runs {:.1}%; winding at the stretch start from the grid {:.1}% of rays (fallback to the line method {:.2}%), {:.1} grid columns and {:.1} cells with pieces walked per ray",
+            "  fast path per ray: {:.1} runs tested ({:.1} culled by side, {:.1} by range, {:.1} sign-only), {:.1} pieces examined of {:.1}; of examined pieces: hull-rejected {:.1}%, resolved by range without solving {:.1}%, solved {:.1}% ({:.2} roots/ray, {:.1} iterations/root); rays rejected before the runs {:.1}%; winding at the stretch start from the grid {:.1}% of rays (fallback to the line method {:.2}%); stretches from the line-space bins {:.1}% (by the runs {:.2}%), {:.1} pieces of the ray's bin examined per ray",
             fs.runs_visited as f64 / rays,
             fs.runs_culled_side as f64 / rays,
             fs.runs_culled_range as f64 / rays,
@@ -283,8 +307,9 @@ fn summary() {
             100.0 * fs.rays_rejected_early as f64 / rays,
             100.0 * fs.rays_grid_winding as f64 / rays,
             100.0 * fs.rays_grid_fallback as f64 / rays,
-            fs.grid_columns_walked as f64 / rays,
-            fs.grid_cells_visited as f64 / rays
+            100.0 * fs.stretches_by_bins as f64 / rays,
+            100.0 * fs.stretches_by_runs as f64 / rays,
+            fs.bin_pieces_listed as f64 / rays
         );
     }
 }

@@ -369,7 +369,8 @@ fn exit_cap(caps: &Caps, emit: &mut impl FnMut(Hit) -> bool) {
     }
 }
 
-/// Crossings in the stretch by the grid walk, or by the runs for very large figures.
+/// Crossings in the stretch from the figure's line-space bins, or by the runs (figures of
+/// more than 256 pieces, lines through points far from the figure).
 #[inline]
 fn stretch_query<S: Sink>(
     fig: &PreparedFigure,
@@ -378,16 +379,18 @@ fn stretch_query<S: Sink>(
     buf: &mut CrossBuf,
     sink: &mut S,
 ) {
-    let done = fig
-        .walk_grid
+    if fig
+        .bins
         .as_ref()
-        .is_some_and(|g| g.stretch_query(fig, line, lambda, buf, sink));
-    if !done {
-        if let Reach::Miss = fig.reach(line) {
-            return;
-        }
-        fig.line_query::<false, _, _>(line, buf, sink);
+        .is_some_and(|b| b.stretch_query(fig, line, lambda, buf, sink))
+    {
+        return;
     }
+    sink.count(|s| s.stretches_by_runs += 1);
+    if let Reach::Miss = fig.reach(line) {
+        return;
+    }
+    fig.line_query::<false, _, _>(line, buf, sink);
 }
 
 /// The query line: forward, or reversed (then its stretch is `(-g_b, -g_a)`), with shrinking for

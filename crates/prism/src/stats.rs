@@ -21,10 +21,12 @@ pub struct FastStats {
     /// Rays where the grid could not certify the winding (start point near the outline or in
     /// a cell without a certified sample, at both ends): the line method decides.
     pub rays_grid_fallback: u64,
-    /// Grid cells visited by the stretch walks (cells holding pieces).
-    pub grid_cells_visited: u64,
-    /// Grid columns (or rows, for lines closer to the y axis) walked.
-    pub grid_columns_walked: u64,
+    /// Stretch queries answered from the line-space bins.
+    pub stretches_by_bins: u64,
+    /// Stretch queries answered by the runs (figures without bins, lines through far points).
+    pub stretches_by_runs: u64,
+    /// Pieces of the looked-up bins examined (up to the first one beyond the stretch).
+    pub bin_pieces_listed: u64,
     /// Runs (boxes of up to 8 consecutive pieces) tested.
     pub runs_visited: u64,
     /// Runs whose box lies on one side of the projected line.
@@ -62,8 +64,9 @@ impl FastStats {
         self.rays_grid_winding += o.rays_grid_winding;
         self.rays_grid_winding_at_end += o.rays_grid_winding_at_end;
         self.rays_grid_fallback += o.rays_grid_fallback;
-        self.grid_cells_visited += o.grid_cells_visited;
-        self.grid_columns_walked += o.grid_columns_walked;
+        self.stretches_by_bins += o.stretches_by_bins;
+        self.stretches_by_runs += o.stretches_by_runs;
+        self.bin_pieces_listed += o.bin_pieces_listed;
         self.runs_visited += o.runs_visited;
         self.runs_culled_side += o.runs_culled_side;
         self.runs_culled_range += o.runs_culled_range;

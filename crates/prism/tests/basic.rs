@@ -156,3 +156,55 @@ fn shared_types_are_thread_safe_and_small() {
     assert_send_sync::<prismtext_prism::PrismInstance>();
     assert!(std::mem::size_of::<prismtext_prism::PrismInstance>() <= 128);
 }
+
+/// Rays from far away (beyond the line-space bins' reach, so the stretch comes from the runs)
+/// hit the ring where the same rays started nearby do, entering and leaving alike.
+#[test]
+fn rays_from_far_away_agree_with_the_same_rays_from_nearby() {
+    let inst = instance(&ring_glyph(), FillRule::EvenOdd, oblique_placement());
+    let b = inst.bounds();
+    let mut rng = Rng(77);
+    let (mut far_runs, mut near_bins) = (0, 0);
+    for _ in 0..2000 {
+        let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+        let dir = rng.unit();
+        let near = Ray::new(target - dir * 3.0, dir);
+        let far = Ray::new(target - dir * 3.0e6, dir);
+        let mut s_near = prismtext_prism::FastStats::default();
+        let mut s_far = prismtext_prism::FastStats::default();
+        let (mut h_near, mut h_far) = (Vec::new(), Vec::new());
+        inst.intersect_all_with_stats(&near, 0.0, f64::INFINITY, &mut h_near, &mut s_near);
+        inst.intersect_all_with_stats(&far, 0.0, f64::INFINITY, &mut h_far, &mut s_far);
+        far_runs += s_far.stretches_by_runs;
+        near_bins += s_near.stretches_by_bins;
+        assert_eq!(
+            h_near.len(),
+            h_far.len(),
+            "{near:?}: {h_near:?} vs {h_far:?}"
+        );
+        for (a, c) in h_near.iter().zip(&h_far) {
+            assert_eq!(a.entering, c.entering);
+            match (a.part, c.part) {
+                (
+                    HitPart::Side {
+                        contour: c0,
+                        element: e0,
+                        param: p0,
+                    },
+                    HitPart::Side {
+                        contour: c1,
+                        element: e1,
+                        param: p1,
+                    },
+                ) => assert!(
+                    c0 == c1 && e0 == e1 && (p0 - p1).abs() < 1e-6,
+                    "{a:?} vs {c:?}"
+                ),
+                (x, y) => assert_eq!(x, y, "{near:?}"),
+            }
+            // The far ray's t is 3e6 - 3 larger; its rounding is about 1e-9 there.
+            assert!(((c.t - (3.0e6 - 3.0)) - a.t).abs() < 1e-6, "{a:?} vs {c:?}");
+        }
+    }
+    assert!(far_runs > 100 && near_bins > 100, "{far_runs} {near_bins}");
+}

@@ -1,6 +1,7 @@
 //! The prepared figure: a glyph outline made ready for fast ray queries, built once per glyph
 //! and shared by every instance through `Arc`.
 
+pub(crate) mod bins;
 pub(crate) mod grid;
 mod piece;
 pub(crate) mod query;
@@ -30,8 +31,8 @@ pub struct PreparedFigure {
     pub(crate) piece_hi: Point,
     /// Certified winding numbers by cell (`None` for an empty figure).
     pub(crate) grid: Option<grid::Grid>,
-    /// The coarser grid of the stretch walks (piece lists only).
-    pub(crate) walk_grid: Option<grid::Grid>,
+    /// Line-space bins for the stretch queries (`None`: the runs serve).
+    pub(crate) bins: Option<bins::LineBins>,
     /// [`PreparedFigure::extent_along`] the x and the y axis: an axis-aligned placement (text
     /// laid out upright) gets its instances' boxes from these, not from every element.
     axis_extents: [(f64, f64); 2],
@@ -102,7 +103,7 @@ impl PreparedFigure {
             piece_lo,
             piece_hi,
             grid: None,
-            walk_grid: None,
+            bins: None,
             axis_extents: [(0.0, 0.0); 2],
         };
         fig.axis_extents = [
@@ -110,7 +111,7 @@ impl PreparedFigure {
             fig.extent_over_elements(Vec2::new(0.0, 1.0)),
         ];
         fig.grid = grid::Grid::build(&fig);
-        fig.walk_grid = grid::Grid::build_walk(&fig);
+        fig.bins = bins::LineBins::build(&fig);
         Ok(fig)
     }
 
@@ -197,10 +198,9 @@ impl PreparedFigure {
                 .grid
                 .as_ref()
                 .map_or(0, |g| g.memory_bytes() - std::mem::size_of::<grid::Grid>())
-            + self
-                .walk_grid
-                .as_ref()
-                .map_or(0, |g| g.memory_bytes() - std::mem::size_of::<grid::Grid>())
+            + self.bins.as_ref().map_or(0, |b| {
+                b.memory_bytes() - std::mem::size_of::<bins::LineBins>()
+            })
     }
 
     /// Exact `(min, max)` of `dir · p` over the outline (em units times |dir|); `(0, 0)` for an

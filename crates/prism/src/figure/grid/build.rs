@@ -5,9 +5,8 @@
 use kurbo::{CubicBez, ParamCurve, Point, Vec2};
 
 use super::{
-    fmax, fmin, sample_point, Axis, Cell, Column, Grid, CELLS_PER_PIECE, ETA_REL, MAX_SIDE,
-    SAMPLE_OFFSETS, START_MASK, SUB, SUB_MINUS_ONE, SUB_ONE, SUB_PIECES, SUB_ZERO, UNCERTIFIED,
-    WALK_CELLS_PER_PIECE, WALK_PAD,
+    fmax, fmin, sample_point, Cell, Grid, CELLS_PER_PIECE, ETA_REL, MAX_SIDE, SAMPLE_OFFSETS,
+    START_MASK, SUB, SUB_MINUS_ONE, SUB_ONE, SUB_PIECES, SUB_ZERO, UNCERTIFIED,
 };
 use crate::figure::piece::Piece;
 use crate::figure::query::{Crossing, Line, Reach, Shrink};
@@ -169,11 +168,6 @@ impl Grid {
         Self::build_with(fig, CELLS_PER_PIECE, true)
     }
 
-    /// The coarser grid the stretch walks use (piece lists only: no samples, no sub-cell codes).
-    pub(crate) fn build_walk(fig: &PreparedFigure) -> Option<Grid> {
-        Self::build_with(fig, WALK_CELLS_PER_PIECE, false)
-    }
-
     /// A grid with about `cells_per_piece` cells per piece; `samples`: with the certified
     /// samples and sub-cell codes (else every cell is uncertified).
     pub(super) fn build_with(
@@ -325,58 +319,7 @@ impl Grid {
         }
         cells.push(Cell::new(ids.len() as u32, 0, 0, 0));
         ids.shrink_to_fit();
-        let axes = [
-            Axis {
-                lo_u: lo.x,
-                lo_v: lo.y,
-                hi_u: hi.x,
-                hi_v: hi.y,
-                cell_u: cell.x,
-                inv_u: inv_cell.x,
-                inv_v: inv_cell.y,
-                n_u: nx as i32,
-                n_v: ny as i32,
-                stride_u: 1,
-                stride_v: nx as u32,
-            },
-            Axis {
-                lo_u: lo.y,
-                lo_v: lo.x,
-                hi_u: hi.y,
-                hi_v: hi.x,
-                cell_u: cell.y,
-                inv_u: inv_cell.y,
-                inv_v: inv_cell.x,
-                n_u: ny as i32,
-                n_v: nx as i32,
-                stride_u: nx as u32,
-                stride_v: 1,
-            },
-        ];
-        // Only the walks read the columns; the winding grid has none.
-        let (mx, my) = if samples { (0, 0) } else { (nx, ny) };
-        // The padded u-ranges as the walk used to compute them (`WALK_PAD` eta).
-        let column = |ax: &Axis, c: usize| Column {
-            occupied: 0,
-            lo: (ax.lo_u - WALK_PAD * eta) + ax.cell_u * c as f64,
-            hi: (ax.lo_u + ax.cell_u + WALK_PAD * eta) + ax.cell_u * c as f64,
-        };
-        let mut columns = [
-            (0..mx).map(|c| column(&axes[0], c)).collect::<Vec<_>>(),
-            (0..my).map(|c| column(&axes[1], c)).collect::<Vec<_>>(),
-        ];
-        for iy in 0..my {
-            for ix in 0..mx {
-                let k = iy * nx + ix;
-                if cells[k + 1].start() > cells[k].start() {
-                    columns[0][ix].occupied |= 1 << iy;
-                    columns[1][iy].occupied |= 1 << ix;
-                }
-            }
-        }
         Some(Grid {
-            axes,
-            columns,
             lo,
             hi,
             cell,

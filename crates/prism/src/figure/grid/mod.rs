@@ -20,15 +20,9 @@ use crate::stats::Sink;
 
 /// Relative tolerance (of the figure's size) within which a crossing is "near" a query point.
 const ETA_REL: f64 = 1e-6;
-/// Cells per piece aimed at (more cells: fewer pieces per cell, more memory). The winding grid
-/// wants small cells (a start point's cell then rarely holds a piece near it); the walk wants
-/// few columns per stretch, so it has its own coarser grid.
+/// Cells per piece aimed at (more cells: fewer pieces per cell, more memory): small cells make
+/// a start point's cell rarely hold a piece near it.
 const CELLS_PER_PIECE: usize = 32;
-/// Cells per piece of the walk's grid.
-const WALK_CELLS_PER_PIECE: usize = 4;
-/// The walk's padding of the line's column and row ranges, in units of `eta` (rounding of the
-/// ranges and of the pieces' boxes stays far inside it).
-const WALK_PAD: f64 = 4.0;
 /// Most cells along one axis.
 const MAX_SIDE: usize = 64;
 /// Bits of `Cell::packed` holding the id list start (bits 21..24 hold the sample index, bits
@@ -130,48 +124,6 @@ pub(crate) struct Grid {
     ids: Vec<u16>,
     /// Near-tolerance, em.
     pub(crate) eta: f64,
-    /// The walk's view of the grid for x-dominant (`[0]`) and y-dominant (`[1]`) lines.
-    axes: [Axis; 2],
-    /// The columns of each view (see [`Column`]); empty for the winding grid, which is never
-    /// walked.
-    columns: [Vec<Column>; 2],
-}
-
-/// One column of a walk's view of the grid.
-#[derive(Clone, Copy, Debug)]
-struct Column {
-    /// A bit per row whose cell holds pieces (rows <= 64).
-    occupied: u64,
-    /// The column's u-range, padded by the walk's padding: loaded rather than computed from the
-    /// column index (a conversion, a product and a sum) at the start of each column's chain.
-    lo: f64,
-    /// See `lo`.
-    hi: f64,
-}
-
-/// The grid seen from a line's dominant axis u (walked column by column) and the other axis v.
-#[derive(Clone, Copy, Debug)]
-struct Axis {
-    lo_u: f64,
-    lo_v: f64,
-    hi_u: f64,
-    hi_v: f64,
-    cell_u: f64,
-    inv_u: f64,
-    inv_v: f64,
-    n_u: i32,
-    n_v: i32,
-    /// Cell index steps per column and per row.
-    stride_u: u32,
-    stride_v: u32,
-}
-
-/// The cell index `x` (truncated) clamped to `[0, hi]` (`hi >= 0`; NaN gives 0). The conversion
-/// to `u32` saturates at 0 with two instructions fewer than one to `i32`, so only the upper
-/// clamp is left.
-#[inline(always)]
-fn index_clamp(x: f64, hi: i32) -> i32 {
-    (x as u32).min(hi as u32) as i32
 }
 
 /// Sample point offsets within a cell (fractions), tried in order: off the cell's centre so that
@@ -217,8 +169,6 @@ impl Grid {
         std::mem::size_of::<Self>()
             + self.cells.capacity() * std::mem::size_of::<Cell>()
             + self.ids.capacity() * std::mem::size_of::<u16>()
-            + (self.columns[0].capacity() + self.columns[1].capacity())
-                * std::mem::size_of::<Column>()
     }
 
     /// The certified winding number at `p` (em), which must be the point at `g = line.g_a` of
@@ -353,125 +303,6 @@ impl Grid {
             }
         }
         Some(cell_winding - acc)
-    }
-}
-
-impl Grid {
-    /// The crossings of the needed stretch `(line.g_a, line.g_b)` (pushed, unsorted; those at or
-    /// before `g_a` are dropped: the caller knows the winding there), found by walking the
-    /// cells the line's stretch passes through in ray order, each piece tested once. With
-    /// `Shrink::Lower` the walk stops once no unvisited cell can hold a crossing before the
-    /// first one found. The line is clipped to the grid (= the pieces' box) here. `lambda` is
-    /// the stretch in units of the line parameter λ (point `o + λ e`), `(g_a, g_b) / |e|²` up to
-    /// rounding.
-    /// Returns false (nothing done) when the figure has too many pieces for the visited mask.
-    #[inline]
-    pub(crate) fn stretch_query<S: Sink, C: CrossingSink>(
-        &self,
-        fig: &PreparedFigure,
-        line: &mut Line,
-        (lambda_a, lambda_b): (f64, f64),
-        out: &mut C,
-        sink: &mut S,
-    ) -> bool {
-        if fig.pieces.len() > 128 {
-            return false;
-        }
-        let pad = WALK_PAD * self.eta;
-        // Dominant axis u (e_u is exactly ±1: the direction is scaled so), the other v.
-        let xdom = line.e.x.abs() >= line.e.y.abs();
-        let ax = &self.axes[!xdom as usize];
-        let (o_u, o_v, e_u, e_v) = if xdom {
-            (line.o.x, line.o.y, line.e.x, line.e.y)
-        } else {
-            (line.o.y, line.o.x, line.e.y, line.e.x)
-        };
-        let ee = line.e.dot(line.e);
-        // u(g) = o_u + e_u g / ee and g(u) = (u - o_u) ee e_u (1 / e_u = e_u).
-        let (g0, g1) = (line.g_a, line.g_b);
-        // Also true for NaN ends: nothing to walk.
-        if g0.partial_cmp(&g1) != Some(std::cmp::Ordering::Less) {
-            return true;
-        }
-        // The stretch's u-range (λ_b may be +inf), clipped to the grid's; from λ (= g / |e|²
-        // up to rounding, which the padding covers), which is ready early.
-        let (u0, u1) = (o_u + e_u * lambda_a, o_u + e_u * lambda_b);
-        let ua = fmax(fmin(u0, u1), ax.lo_u) - pad;
-        let ub = fmin(fmax(u0, u1), ax.hi_u) + pad;
-        if !matches!(
-            ua.partial_cmp(&ub),
-            Some(std::cmp::Ordering::Less | std::cmp::Ordering::Equal)
-        ) {
-            return true;
-        }
-        let slope = e_v * e_u;
-        // The line misses the grid's v-range over that u-range: nothing to find.
-        let (va, vb) = (o_v + (ua - o_u) * slope, o_v + (ub - o_u) * slope);
-        if (fmax(va, vb) < ax.lo_v - pad) | (fmin(va, vb) > ax.hi_v + pad) {
-            return true;
-        }
-        let last = ax.n_u - 1;
-        let col = |u: f64| index_clamp((u - ax.lo_u) * ax.inv_u, last);
-        let forward = e_u > 0.0;
-        let (ca, cb) = (col(ua), col(ub));
-        let (c_first, c_last) = ([cb, ca][forward as usize], [ca, cb][forward as usize]);
-        let step = 2 * forward as i32 - 1;
-        let g_per_u = ee * e_u;
-        // g1 may be +inf: the position scale comes from the clipped u-range.
-        let g_scale = fmax(((ua - o_u) * g_per_u).abs(), ((ub - o_u) * g_per_u).abs());
-        let pad_g = 1.5 * pad + 1e-12 * fmax(g0.abs(), g_scale);
-        let last_v = ax.n_v - 1;
-        let ax_cols: &[Column] = &self.columns[!xdom as usize];
-        let mut mask = [0u64; 2];
-        // The padded row edges' offsets, folded ahead of the loop (a few ulps of rounding either
-        // way, far inside the padding): fewer dependent steps per column.
-        let (row_lo, row_hi) = (ax.lo_v + pad, ax.lo_v - pad);
-        let mut c = c_first;
-        loop {
-            // The column's u-interval (padded) within the stretch, the rows the line covers
-            // there, and of those the ones whose cells hold pieces.
-            let b0 = ax.lo_u + ax.cell_u * c as f64;
-            let b1 = b0 + ax.cell_u;
-            let column = ax_cols[c as usize];
-            let occ = column.occupied;
-            sink.count(|s| s.grid_columns_walked += 1);
-            if occ != 0 {
-                let cu0 = fmax(column.lo, ua);
-                let cu1 = fmin(column.hi, ub);
-                let (va, vb) = (o_v + (cu0 - o_u) * slope, o_v + (cu1 - o_u) * slope);
-                let r0 = index_clamp((fmin(va, vb) - row_lo) * ax.inv_v, last_v);
-                let r1 = index_clamp((fmax(va, vb) - row_hi) * ax.inv_v, last_v);
-                let mut rows = occ & (u64::MAX >> (63 - r1)) & (u64::MAX << r0);
-                let base = c as u32 * ax.stride_u;
-                while rows != 0 {
-                    let r = rows.trailing_zeros();
-                    rows &= rows - 1;
-                    let k = (base + r * ax.stride_v) as usize;
-                    let (i0, i1) = (self.cells[k].start(), self.cells[k + 1].start());
-                    sink.count(|s| s.grid_cells_visited += 1);
-                    for &id in &self.ids[i0..i1] {
-                        let (word, bit) = ((id >> 6) as usize & 1, 1u64 << (id & 63));
-                        if mask[word] & bit != 0 {
-                            continue;
-                        }
-                        mask[word] |= bit;
-                        let pc = &fig.pieces[id as usize];
-                        let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
-                        piece_step(pc, id as u32, h0, h3, line, out, sink);
-                    }
-                }
-            }
-            if c == c_last {
-                break;
-            }
-            // Past the column's far edge every unvisited piece's crossings lie at g beyond it.
-            let far_u = [b0, b1][forward as usize];
-            if line.g_b <= (far_u - o_u) * g_per_u - pad_g {
-                break;
-            }
-            c += step;
-        }
-        true
     }
 }
 

@@ -62,9 +62,9 @@ pub(super) fn cells_pointwise(
 }
 
 /// Every glyph of the given fonts: the row-batched build equals the pointwise one, cell for
-/// cell (sample windings, sub-cell codes, piece lists), for both grids.
+/// cell (sample windings, sub-cell codes, piece lists).
 fn check_fonts(paths: &[std::path::PathBuf]) -> usize {
-    use super::{Grid, CELLS_PER_PIECE, WALK_CELLS_PER_PIECE};
+    use super::{Grid, CELLS_PER_PIECE};
     let mut checked = 0;
     for path in paths {
         let font = prismtext_ppf::read_ppf(path).expect("font");
@@ -72,17 +72,15 @@ fn check_fonts(paths: &[std::path::PathBuf]) -> usize {
             let Ok(fig) = PreparedFigure::new(g, font.info.fill_rule) else {
                 continue;
             };
-            for (per_piece, samples) in [(CELLS_PER_PIECE, true), (WALK_CELLS_PER_PIECE, false)] {
-                let fast = Grid::build_with(&fig, per_piece, samples).map(|g| (g.cells, g.ids));
-                let slow = cells_pointwise(&fig, per_piece, samples);
-                assert!(
-                    fast == slow,
-                    "{}: glyph '{}': the grids differ (samples: {samples})",
-                    path.display(),
-                    g.name
-                );
-                checked += 1;
-            }
+            let fast = Grid::build_with(&fig, CELLS_PER_PIECE, true).map(|g| (g.cells, g.ids));
+            let slow = cells_pointwise(&fig, CELLS_PER_PIECE, true);
+            assert!(
+                fast == slow,
+                "{}: glyph '{}': the grids differ",
+                path.display(),
+                g.name
+            );
+            checked += 1;
         }
     }
     checked
