@@ -26,7 +26,7 @@ const PAD_REL: f64 = 1e-9;
 const FAR_REL: f64 = 1e5;
 /// Padding of the stretch's u-range (relative to the figure's size), as the walk's.
 const STRETCH_PAD_REL: f64 = 4e-6;
-/// Bins per axis of a family: about this many per √pieces.
+/// Bins per axis of a family: about this many per √pieces (before the halving of long ones).
 const BINS_PER_ROOT_PIECE: f64 = 4.0;
 /// Most bins per axis.
 const MAX_SIDE: usize = 32;
@@ -79,7 +79,8 @@ impl LineBins {
         if !(size > 0.0 && size.is_finite()) {
             return None;
         }
-        let side = ((BINS_PER_ROOT_PIECE * (n as f64).sqrt()).round() as usize).clamp(4, MAX_SIDE);
+        let side = ((BINS_PER_ROOT_PIECE * (fig.base_pieces as f64).sqrt()).round() as usize)
+            .clamp(4, MAX_SIDE);
         let pad = PAD_REL * size;
         let [f0, f1] = [0, 1].map(|f| Family::build(fig, f == 1, side, pad));
         let fams = [f0?, f1?];

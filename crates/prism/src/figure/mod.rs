@@ -36,6 +36,9 @@ pub struct PreparedFigure {
     /// [`PreparedFigure::extent_along`] the x and the y axis: an axis-aligned placement (text
     /// laid out upright) gets its instances' boxes from these, not from every element.
     axis_extents: [(f64, f64); 2],
+    /// The number of monotone pieces before [`piece::split_large`]: the grid's and the bins'
+    /// resolutions follow the outline's complexity, not the halving of its long pieces.
+    pub(crate) base_pieces: usize,
 }
 
 impl PreparedFigure {
@@ -77,6 +80,9 @@ impl PreparedFigure {
                 piece::split_segment(seg, ci as u32, ei as u32, &mut pieces);
             }
         }
+        let base_pieces = pieces.len();
+        let size = (bounds.x1 - bounds.x0).max(bounds.y1 - bounds.y0);
+        piece::split_large(&mut pieces, piece::SPLIT_DIAG_REL * size);
         if pieces.len() > u32::MAX as usize / 2 {
             return Err(Error::FigureTooLarge { what: "pieces" });
         }
@@ -105,6 +111,7 @@ impl PreparedFigure {
             grid: None,
             bins: None,
             axis_extents: [(0.0, 0.0); 2],
+            base_pieces,
         };
         fig.axis_extents = [
             fig.extent_over_elements(Vec2::new(1.0, 0.0)),

@@ -164,3 +164,90 @@ pub(crate) fn derivative_roots(a: f64, b: f64, c: f64) -> impl Iterator<Item = f
         .take(n)
         .filter(|s| *s > 1e-12 && *s < 1.0 - 1e-12)
 }
+
+/// Cubic pieces whose box diagonal exceeds this fraction of the figure's size are halved (see
+/// [`split_large`]): on cupertin's `O` (quarter arcs) 1,105 -> 914 instructions per isotropic
+/// ray, for about 10% more memory per glyph.
+pub(crate) const SPLIT_DIAG_REL: f64 = 0.25;
+
+/// Splits every cubic piece whose box diagonal exceeds `max_diag` in halves (recursively, at
+/// most 3 levels), in place and in contour order. The halves are the same curve (de Casteljau
+/// at the middle, the shared vertex computed once), still monotone; their smaller boxes cull
+/// more crossings that lie outside a ray's stretch without a root solve, and their roots start
+/// closer (regula falsi on a flatter piece).
+pub(crate) fn split_large(pieces: &mut Vec<Piece>, max_diag: f64) {
+    let mut out = Vec::with_capacity(pieces.len());
+    for pc in pieces.drain(..) {
+        halve_into(pc, max_diag, 0, &mut out);
+    }
+    *pieces = out;
+}
+
+fn halve_into(pc: Piece, max_diag: f64, depth: u32, out: &mut Vec<Piece>) {
+    let diag = (pc.hi() - pc.lo()).hypot();
+    if !pc.cubic || depth >= 3 || diag.is_nan() || diag <= max_diag {
+        out.push(pc);
+        return;
+    }
+    let c = CubicBez::new(pc.p[0], pc.p[1], pc.p[2], pc.p[3]);
+    let (mut a, mut b) = c.subdivide();
+    a.p0 = pc.p[0];
+    b.p3 = pc.p[3];
+    b.p0 = a.p3;
+    let mid = 0.5 * (pc.s0 + pc.s1);
+    let half = |c: CubicBez, s0: f64, s1: f64| Piece {
+        p: [c.p0, c.p1, c.p2, c.p3],
+        s0,
+        s1,
+        hull_margin: hull_margin(&c),
+        ..pc
+    };
+    halve_into(half(a, pc.s0, mid), max_diag, depth + 1, out);
+    halve_into(half(b, mid, pc.s1), max_diag, depth + 1, out);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The halves of long pieces are the original curve (each point of a half, mapped back
+    /// through its element parameter), chained bit for bit, each inside its end points' box.
+    #[test]
+    fn halved_pieces_trace_the_original_curve() {
+        let mut state = 0x1234_5678u64;
+        let mut rnd = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for _ in 0..500 {
+            let mut p = || Point::new(rnd() * 2.0 - 1.0, rnd() * 2.0 - 1.0);
+            let c = CubicBez::new(p(), p(), p(), p());
+            let mut pieces = Vec::new();
+            split_cubic(&c, 0, 0, &mut pieces);
+            let before = pieces.len();
+            split_large(&mut pieces, 0.3);
+            assert!(pieces.len() >= before);
+            for w in pieces.windows(2) {
+                assert_eq!(w[0].p[3], w[1].p[0]);
+                assert_eq!(w[0].s1, w[1].s0);
+            }
+            assert_eq!(pieces[0].p[0], c.p0);
+            assert_eq!(pieces.last().unwrap().p[3], c.p3);
+            for pc in &pieces {
+                let half = CubicBez::new(pc.p[0], pc.p[1], pc.p[2], pc.p[3]);
+                let (lo, hi) = (pc.lo(), pc.hi());
+                for k in 0..=16 {
+                    let s = k as f64 / 16.0;
+                    let q = half.eval(s);
+                    let want = c.eval(pc.element_param(s));
+                    assert!((q - want).hypot() < 1e-12, "{q:?} vs {want:?}");
+                    let tol = 1e-12;
+                    assert!(q.x >= lo.x - tol && q.x <= hi.x + tol);
+                    assert!(q.y >= lo.y - tol && q.y <= hi.y + tol);
+                }
+            }
+        }
+    }
+}

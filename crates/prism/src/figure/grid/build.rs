@@ -64,7 +64,8 @@ impl Layout {
             return None;
         }
         let eta = ETA_REL * scale;
-        let target = (cells_per_piece * n).clamp(4, MAX_SIDE * MAX_SIDE) as f64;
+        let target =
+            (cells_per_piece * fig.base_pieces.max(1)).clamp(4, MAX_SIDE * MAX_SIDE) as f64;
         let (w, h) = (size.x.max(1e-3 * scale), size.y.max(1e-3 * scale));
         let nx = ((target * w / h).sqrt().round() as usize).clamp(1, MAX_SIDE);
         let ny = ((target / nx as f64).round() as usize).clamp(1, MAX_SIDE);
