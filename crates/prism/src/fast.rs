@@ -81,9 +81,10 @@ pub(crate) fn intersect_local<S: Sink>(
 ) {
     let (o, d) = (local.origin, local.dir);
     sink.count(|s| s.rays += 1);
-    // `x * 0` is ±0 for a finite x and NaN otherwise: one test for all six components.
-    let finite = (o.x * 0.0 + o.y * 0.0) + (o.z * 0.0 + d.x * 0.0) + (d.y * 0.0 + d.z * 0.0);
-    if finite != 0.0 {
+    // `x - x` is 0 for a finite x and NaN for NaN or ±inf: one test for all six components.
+    // (A sum of finite values beyond 1e307 overflows and is refused too: no meaningful ray.)
+    let sum = (o.x + o.y) + (o.z + d.x) + (d.y + d.z);
+    if sum - sum != 0.0 {
         // NaN or infinite input: no meaningful crossing (and no panic further down).
         sink.count(|s| s.rays_rejected_early += 1);
         return;
