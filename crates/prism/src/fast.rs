@@ -7,8 +7,9 @@
 //! `t = g / (m |e|²)`, never by dividing by one small component.
 //!
 //! The winding number at the start of the needed stretch comes from the figure's grid when the
-//! grid can certify it (then only the stretch is searched, by walking the grid's cells in ray
-//! order); otherwise from the line method (every crossing on the shorter side of the stretch).
+//! grid can certify it (then only the stretch is searched, among the pieces of the line's bin in
+//! the figure's line-space bins); otherwise from the line method (every crossing on the shorter
+//! side of the stretch).
 
 use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
@@ -135,7 +136,6 @@ pub(crate) fn intersect_local<S: Sink>(
     };
     // The winding at g_a from the grid when it is certified: then only the stretch itself is
     // searched (and a ray entering through a cap inside the figure needs no search at all).
-    // The walk clips the line to the grid (= the pieces' box) itself.
     if a.is_finite() {
         if let Some(grid) = &fig.grid {
             let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);

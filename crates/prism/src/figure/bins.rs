@@ -13,7 +13,7 @@
 //! else, and a piece left out has its box wholly on one side of the line, so it has no
 //! crossing (a monotone piece lies in the box of its end points). The bins are padded far
 //! beyond the rounding of the query's slope, offset and `h` values for lines through points
-//! within [`FAR_REL`] sizes of the figure; a farther line takes the grid walk.
+//! within [`FAR_REL`] sizes of the figure; a farther line takes the runs' line method.
 
 use super::query::{fmax, fmin, piece_step, CrossingSink, Line};
 use super::PreparedFigure;
@@ -22,15 +22,15 @@ use crate::stats::Sink;
 /// Bins' padding, relative to the figure's size.
 const PAD_REL: f64 = 1e-9;
 /// Lines through a point farther than this (in figure sizes, L1 from the centre) take the
-/// walk: the rounding of their offset could approach the padding.
+/// runs: the rounding of their offset could approach the padding.
 const FAR_REL: f64 = 1e5;
-/// Padding of the stretch's u-range (relative to the figure's size), as the walk's.
+/// Padding of the stretch's u-range (relative to the figure's size; 4 `eta`, as the grid's).
 const STRETCH_PAD_REL: f64 = 4e-6;
 /// Bins per axis of a family: about this many per √pieces (before the halving of long ones).
 const BINS_PER_ROOT_PIECE: f64 = 4.0;
 /// Most bins per axis.
 const MAX_SIDE: usize = 32;
-/// Most pieces of a figure with bins (8-bit ids); larger ones take the walk or the runs.
+/// Most pieces of a figure with bins (8-bit ids); larger ones take the runs.
 pub(crate) const MAX_PIECES: usize = 256;
 
 /// One family of lines (see the module docs).
@@ -108,8 +108,8 @@ impl LineBins {
 
     /// The crossings of the stretch `(line.g_a, line.g_b)`, pushed unsorted (those at or before
     /// `g_a` are dropped: the caller knows the winding there); `lambda` is the stretch in units
-    /// of the line parameter (as for the walk). Returns false (nothing done) for a line through
-    /// a point too far from the figure (the caller walks instead).
+    /// of the line parameter. Returns false (nothing done) for a line through
+    /// a point too far from the figure (the caller uses the runs instead).
     #[inline]
     pub(crate) fn stretch_query<S: Sink, C: CrossingSink>(
         &self,
