@@ -19,7 +19,7 @@ use super::query::{fmax, fmin, piece_step, CrossingSink, Line};
 use super::PreparedFigure;
 use crate::stats::Sink;
 
-/// Bins' padding, relative to the figure's size.
+/// Bins' padding, relative to the figure's size (or its coordinates' magnitude if larger).
 const PAD_REL: f64 = 1e-9;
 /// Lines through a point farther than this (in figure sizes, L1 from the centre) take the
 /// runs: the rounding of their offset could approach the padding.
@@ -81,7 +81,10 @@ impl LineBins {
         }
         let side = ((BINS_PER_ROOT_PIECE * (fig.base_pieces as f64).sqrt()).round() as usize)
             .clamp(4, MAX_SIDE);
-        let pad = PAD_REL * size;
+        // Relative to the coordinates' magnitude too: an outline far from its origin has
+        // coarser rounding.
+        let mag = size.max(lo.x.abs().max(lo.y.abs()).max(hi.x.abs().max(hi.y.abs())));
+        let pad = PAD_REL * mag;
         let [f0, f1] = [0, 1].map(|f| Family::build(fig, f == 1, side, pad));
         let fams = [f0?, f1?];
         Some(LineBins {
