@@ -82,10 +82,10 @@ pub(crate) fn intersect_local<S: Sink>(
 ) {
     let (o, d) = (local.origin, local.dir);
     sink.count(|s| s.rays += 1);
-    // `x - x` is 0 for a finite x and NaN for NaN or ±inf: one test for all six components.
-    // (A sum of finite values beyond 1e307 overflows and is refused too: no meaningful ray.)
+    // A NaN or infinite component makes the sum NaN or infinite: one test for all six. (A sum
+    // of finite values beyond 1e307 overflows and is refused too: no meaningful ray.)
     let sum = (o.x + o.y) + (o.z + d.x) + (d.y + d.z);
-    if sum - sum != 0.0 {
+    if !sum.is_finite() {
         // NaN or infinite input: no meaningful crossing (and no panic further down).
         sink.count(|s| s.rays_rejected_early += 1);
         return;
