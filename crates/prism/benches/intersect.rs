@@ -276,7 +276,7 @@ fn summary() {
             median(floor)
         );
         println!(
-            "  memory: {:.0} bytes per prepared glyph (mean); {:.1} elements -> {:.1} monotone pieces per glyph",
+            "  memory: {:.0} bytes per prepared glyph (mean); {:.1} elements -> {:.1} monotone pieces per glyph (long cubic ones halved)",
             bytes as f64 / ws.len() as f64,
             elements as f64 / f.glyphs.len() as f64,
             pieces as f64 / ws.len() as f64

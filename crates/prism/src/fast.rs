@@ -14,7 +14,7 @@
 use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
 
-use crate::figure::query::{Crossing, CrossingSink, Line, Reach, Shrink};
+use crate::figure::query::{fmax, Crossing, CrossingSink, Line, Reach, Shrink};
 use crate::stats::Sink;
 use crate::{Hit, HitPart, PreparedFigure, Ray};
 
@@ -106,7 +106,8 @@ pub(crate) fn intersect_local<S: Sink>(
         return;
     }
     let o2 = Point::new(o.x, o.y);
-    let m = d.x.abs().max(d.y.abs());
+    // (Finite: a plain compare, not `f64::max`'s NaN handling.)
+    let m = fmax(d.x.abs(), d.y.abs());
     let caps = Caps {
         t_lo,
         t_hi,
