@@ -305,18 +305,37 @@ mod tests {
                 let (lo, hi) = (fig.piece_lo, fig.piece_hi);
                 let size = (hi.x - lo.x).max(hi.y - lo.y);
                 for _ in 0..rays_per_glyph {
-                    // A point near the figure, a direction, an origin up to 3 sizes back.
-                    let p = Point::new(
-                        lo.x + (hi.x - lo.x) * (1.4 * rnd() - 0.2),
-                        lo.y + (hi.y - lo.y) * (1.4 * rnd() - 0.2),
-                    );
-                    let ang = rnd() * std::f64::consts::TAU;
-                    let d = Vec2::new(ang.cos(), ang.sin());
-                    let e = d / d.x.abs().max(d.y.abs());
-                    let o = p - e * (3.0 * size * rnd());
+                    // A point near the figure, a direction, an origin up to 3 sizes back;
+                    // or, half the time, a line exactly through a piece's vertex along an
+                    // axis, a diagonal or a slope on a bin boundary.
+                    let special = rnd() < 0.5;
+                    let (o, e, l0) = if special {
+                        let pc = &fig.pieces[(rnd() * fig.pieces.len() as f64) as usize];
+                        let ns = bins.fams[0].ns as f64;
+                        let k = (rnd() * (ns + 1.0)).floor();
+                        let s_k = -1.0 + 2.0 * k / ns;
+                        let sign = if rnd() < 0.5 { 1.0 } else { -1.0 };
+                        let e = match (rnd() * 6.0) as u32 {
+                            0 => Vec2::new(1.0, 0.0),
+                            1 => Vec2::new(0.0, 1.0),
+                            2 => Vec2::new(1.0, 1.0),
+                            3 => Vec2::new(1.0, -1.0),
+                            4 => Vec2::new(1.0, s_k),
+                            _ => Vec2::new(s_k, 1.0),
+                        } * sign;
+                        (pc.p[0], e, size * (4.0 * rnd() - 2.0))
+                    } else {
+                        let p = Point::new(
+                            lo.x + (hi.x - lo.x) * (1.4 * rnd() - 0.2),
+                            lo.y + (hi.y - lo.y) * (1.4 * rnd() - 0.2),
+                        );
+                        let ang = rnd() * std::f64::consts::TAU;
+                        let d = Vec2::new(ang.cos(), ang.sin());
+                        let e = d / d.x.abs().max(d.y.abs());
+                        (p - e * (3.0 * size * rnd()), e, 4.0 * size * rnd())
+                    };
                     let ee = e.dot(e);
                     // A stretch somewhere along the line, sometimes unbounded.
-                    let l0 = 4.0 * size * rnd();
                     let l1 = if rnd() < 0.2 {
                         f64::INFINITY
                     } else {
