@@ -52,8 +52,6 @@ struct Family {
     ids: Vec<u8>,
     /// ... and by decreasing u-range end (towards -u), the same slices of another list.
     ids_down: Vec<u8>,
-    /// Each piece's u-range.
-    u_range: Vec<(f64, f64)>,
 }
 
 /// The bins of both families.
@@ -100,12 +98,7 @@ impl LineBins {
             + self
                 .fams
                 .iter()
-                .map(|f| {
-                    f.start.capacity() * 2
-                        + f.ids.capacity()
-                        + f.ids_down.capacity()
-                        + f.u_range.capacity() * std::mem::size_of::<(f64, f64)>()
-                })
+                .map(|f| f.start.capacity() * 2 + f.ids.capacity() + f.ids_down.capacity())
                 .sum::<usize>()
     }
 
@@ -161,21 +154,62 @@ impl LineBins {
         } else {
             &fam.ids_down[range]
         };
+        let scan = Scan {
+            o_u,
+            g_per_u,
+            pad_g,
+            ua,
+            ub,
+        };
+        match (xdom, forward) {
+            (true, true) => scan.run::<true, true, S, C>(fig, ids, line, out, sink),
+            (true, false) => scan.run::<true, false, S, C>(fig, ids, line, out, sink),
+            (false, true) => scan.run::<false, true, S, C>(fig, ids, line, out, sink),
+            (false, false) => scan.run::<false, false, S, C>(fig, ids, line, out, sink),
+        }
+        true
+    }
+}
+
+/// The per-query constants of a bin's scan.
+struct Scan {
+    o_u: f64,
+    g_per_u: f64,
+    pad_g: f64,
+    /// The stretch's padded u-range.
+    ua: f64,
+    ub: f64,
+}
+
+impl Scan {
+    /// Tests the listed pieces (x-dominant line: `X`; listed by increasing u: `FORWARD`),
+    /// stopping at the first whose box starts past the stretch. The u-range of a piece is that
+    /// of its end points (monotone), which are loaded for its `h` values anyway.
+    #[inline(always)]
+    fn run<const X: bool, const FORWARD: bool, S: Sink, C: CrossingSink>(
+        &self,
+        fig: &PreparedFigure,
+        ids: &[u8],
+        line: &mut Line,
+        out: &mut C,
+        sink: &mut S,
+    ) {
         for &id in ids {
-            let (lo, hi) = fam.u_range[id as usize];
-            let near = if forward { lo } else { hi };
-            if (near - o_u) * g_per_u - pad_g >= line.g_b {
+            let pc = &fig.pieces[id as usize];
+            let (p0, p3) = (pc.p[0], pc.p[3]);
+            let (a, b) = if X { (p0.x, p3.x) } else { (p0.y, p3.y) };
+            let (lo, hi) = (fmin(a, b), fmax(a, b));
+            let near = if FORWARD { lo } else { hi };
+            if (near - self.o_u) * self.g_per_u - self.pad_g >= line.g_b {
                 break;
             }
             sink.count(|s| s.bin_pieces_listed += 1);
-            if (hi < ua) | (lo > ub) {
+            if (hi < self.ua) | (lo > self.ub) {
                 continue;
             }
-            let pc = &fig.pieces[id as usize];
-            let (h0, h3) = (line.h(pc.p[0]), line.h(pc.p[3]));
+            let (h0, h3) = (line.h(p0), line.h(p3));
             piece_step(pc, id as u32, h0, h3, line, out, sink);
         }
-        true
     }
 }
 
@@ -263,7 +297,6 @@ impl Family {
             start,
             ids,
             ids_down,
-            u_range,
         })
     }
 }
