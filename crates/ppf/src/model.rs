@@ -183,11 +183,15 @@ impl FillRule {
     }
 
     /// Whether a point with this winding number is inside.
+    #[inline]
     pub fn is_inside(self, winding: i32) -> bool {
-        match self {
-            FillRule::EvenOdd => winding & 1 != 0,
-            FillRule::NonZero => winding != 0,
-        }
+        // One mask instead of a branch (ray queries ask this per crossing): the low bit for
+        // even-odd, every bit for non-zero.
+        let mask = match self {
+            FillRule::EvenOdd => 1,
+            FillRule::NonZero => -1,
+        };
+        winding & mask != 0
     }
 }
 
