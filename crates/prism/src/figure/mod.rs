@@ -184,7 +184,7 @@ impl PreparedFigure {
         self.line_query::<true, _, _>(&mut line, &mut none, &mut ())
     }
 
-    /// Number of monotone pieces the outline was split into.
+    /// Number of monotone pieces the outline was split into (long cubic ones halved).
     pub fn piece_count(&self) -> usize {
         self.pieces.len()
     }
