@@ -125,6 +125,21 @@ pub(crate) fn intersect_local<S: Sink>(
         }
         return;
     }
+    // The winding at the stretch's start where the grid's sub-cells answer it without a line:
+    // a nearest-hit query entering through a cap inside the figure is then done (that cap is
+    // the first hit), before the projected line is even set up.
+    let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);
+    let quick = match &fig.grid {
+        Some(grid) if a.is_finite() => grid.quick_winding(p_a),
+        _ => Err(None),
+    };
+    if let Ok(w) = quick {
+        if nearest && caps.start_cap && fig.fill_rule().is_inside(w) {
+            sink.count(|s| s.rays_grid_winding += 1);
+            entry_cap(&caps, true, &mut emit);
+            return;
+        }
+    }
     // Steps 2–3: the projected line, its needed stretch (a, b) in units of g.
     let e = Vec2::new(d.x / m, d.y / m);
     let k = m * e.dot(e); // t = g / k
@@ -139,9 +154,15 @@ pub(crate) fn intersect_local<S: Sink>(
     // searched (and a ray entering through a cap inside the figure needs no search at all).
     if a.is_finite() {
         if let Some(grid) = &fig.grid {
-            let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);
-            let eta_g = 1.5 * grid.eta + 1e-12 * line.g_a.abs();
-            if let Some(w) = grid.winding(fig, p_a, &line, eta_g, sink) {
+            let w = match quick {
+                Ok(w) => Some(w),
+                Err(Some(cell)) => {
+                    let eta_g = 1.5 * grid.eta + 1e-12 * line.g_a.abs();
+                    grid.winding_near(fig, p_a, &line, eta_g, cell, sink)
+                }
+                Err(None) => None,
+            };
+            if let Some(w) = w {
                 sink.count(|s| s.rays_grid_winding += 1);
                 stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
                 return;

@@ -184,6 +184,19 @@ impl Grid {
         eta_g: f64,
         sink: &mut S,
     ) -> Option<i32> {
+        match self.quick_winding(p) {
+            Ok(w) => Some(w),
+            Err(Some(cell)) => self.winding_near(fig, p, line, eta_g, cell, sink),
+            Err(None) => None,
+        }
+    }
+
+    /// The part of [`Grid::winding`] that needs no query line: `Ok` with the winding number
+    /// outside the grid (farther than `eta` from every piece) or in a sub-cell no piece comes
+    /// near; `Err(Some(cell))` when [`Grid::winding_near`] must decide (the cell's indices);
+    /// `Err(None)` for a non-finite point.
+    #[inline(always)]
+    pub(crate) fn quick_winding(&self, p: Point) -> Result<i32, Option<(u32, u32, usize)>> {
         let eta = self.eta;
         // (Non-short-circuit: one branch.)
         if !((p.x >= self.lo.x - eta)
@@ -191,20 +204,20 @@ impl Grid {
             & (p.y >= self.lo.y - eta)
             & (p.y <= self.hi.y + eta))
         {
-            // Farther than eta from every piece (NaN lands here too, and is caught later).
-            return if p.is_finite() { Some(0) } else { None };
+            // Farther than eta from every piece (NaN lands here too).
+            return if p.is_finite() { Ok(0) } else { Err(None) };
         }
         let (ix, iy, k, code) = self.sub_cell(p);
         if code != SUB_PIECES {
-            return Some(sub_winding(code));
+            return Ok(sub_winding(code));
         }
-        self.winding_near(fig, p, line, eta_g, (ix, iy, k), sink)
+        Err(Some((ix, iy, k)))
     }
 
     /// The rest of [`Grid::winding`] for a point in a sub-cell that pieces pass through (kept
     /// out of line: the common cases above then cost no call).
     #[inline(never)]
-    fn winding_near<S: Sink>(
+    pub(crate) fn winding_near<S: Sink>(
         &self,
         fig: &PreparedFigure,
         p: Point,
