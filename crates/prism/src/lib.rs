@@ -23,6 +23,8 @@ mod ray;
 pub mod reference;
 mod solve;
 mod stats;
+#[cfg(test)]
+mod test_support;
 
 pub use error::Error;
 pub use figure::PreparedFigure;

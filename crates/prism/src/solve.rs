@@ -165,13 +165,7 @@ mod tests {
     /// stop never stops far from the root.
     #[test]
     fn bracketed_root_agrees_with_bisection_on_random_cubics() {
-        let mut x = 0x9E37_79B9_7F4A_7C15u64;
-        let mut unit = move || {
-            x ^= x << 13;
-            x ^= x >> 7;
-            x ^= x << 17;
-            (x >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut unit = crate::test_support::uniform(0x9E37_79B9_7F4A_7C15);
         let (mut checked, mut worst) = (0, 0.0f64);
         while checked < 100_000 {
             let h = [0; 4].map(|_| unit() * 2.0 - 1.0);

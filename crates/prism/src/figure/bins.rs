@@ -306,7 +306,6 @@ mod tests {
     use kurbo::{Point, Vec2};
 
     use crate::figure::query::{Crossing, Line, Shrink};
-    use crate::PreparedFigure;
 
     /// Crossings sorted by position, then piece.
     fn sorted(mut v: Vec<Crossing>) -> Vec<Crossing> {
@@ -318,135 +317,106 @@ mod tests {
     /// the crossings the runs' line method finds (same positions, pieces, parameters and signs),
     /// and a nearest-hit query the same first crossings.
     fn check_fonts(paths: &[std::path::PathBuf], rays_per_glyph: usize) -> usize {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut rnd = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_support::uniform(0x2545_f491_4f6c_dd1d);
         let mut checked = 0;
-        for path in paths {
-            let font = prismtext_ppf::read_ppf(path).expect("font");
-            for g in &font.glyphs {
-                let Ok(fig) = PreparedFigure::new(g, font.info.fill_rule) else {
-                    continue;
-                };
-                let Some(bins) = &fig.bins else {
-                    continue;
-                };
-                let (lo, hi) = (fig.piece_lo, fig.piece_hi);
-                let size = (hi.x - lo.x).max(hi.y - lo.y);
-                for _ in 0..rays_per_glyph {
-                    // A point near the figure, a direction, an origin up to 3 sizes back;
-                    // or, half the time, a line exactly through a piece's vertex along an
-                    // axis, a diagonal or a slope on a bin boundary.
-                    let special = rnd() < 0.5;
-                    let (o, e, l0) = if special {
-                        let pc = &fig.pieces[(rnd() * fig.pieces.len() as f64) as usize];
-                        let ns = bins.fams[0].ns as f64;
-                        let k = (rnd() * (ns + 1.0)).floor();
-                        let s_k = -1.0 + 2.0 * k / ns;
-                        let sign = if rnd() < 0.5 { 1.0 } else { -1.0 };
-                        let e = match (rnd() * 6.0) as u32 {
-                            0 => Vec2::new(1.0, 0.0),
-                            1 => Vec2::new(0.0, 1.0),
-                            2 => Vec2::new(1.0, 1.0),
-                            3 => Vec2::new(1.0, -1.0),
-                            4 => Vec2::new(1.0, s_k),
-                            _ => Vec2::new(s_k, 1.0),
-                        } * sign;
-                        (pc.p[0], e, size * (4.0 * rnd() - 2.0))
-                    } else {
-                        let p = Point::new(
-                            lo.x + (hi.x - lo.x) * (1.4 * rnd() - 0.2),
-                            lo.y + (hi.y - lo.y) * (1.4 * rnd() - 0.2),
-                        );
-                        let ang = rnd() * std::f64::consts::TAU;
-                        let d = Vec2::new(ang.cos(), ang.sin());
-                        let e = d / d.x.abs().max(d.y.abs());
-                        (p - e * (3.0 * size * rnd()), e, 4.0 * size * rnd())
-                    };
-                    let ee = e.dot(e);
-                    // A stretch somewhere along the line, sometimes unbounded.
-                    let l1 = if rnd() < 0.2 {
-                        f64::INFINITY
-                    } else {
-                        l0 + 2.0 * size * rnd()
-                    };
-                    let line = Line {
-                        o,
-                        e,
-                        g_a: l0 * ee,
-                        g_b: l1 * ee,
-                        shrink: Shrink::Off,
-                    };
-                    let mut by_bins = Vec::new();
-                    let mut l = line;
-                    assert!(bins.stretch_query(&fig, &mut l, (l0, l1), &mut by_bins, &mut ()));
-                    let mut by_runs = Vec::new();
-                    let mut l = line;
-                    fig.line_query::<false, _, _>(&mut l, &mut by_runs, &mut ());
-                    let (by_bins, by_runs) = (sorted(by_bins), sorted(by_runs));
-                    assert_eq!(
-                        by_bins,
-                        by_runs,
-                        "{}: glyph '{}', line {line:?}",
-                        path.display(),
-                        g.name
+        crate::test_support::for_each_figure(paths, |path, name, fig| {
+            let Some(bins) = &fig.bins else {
+                return;
+            };
+            let (lo, hi) = (fig.piece_lo, fig.piece_hi);
+            let size = (hi.x - lo.x).max(hi.y - lo.y);
+            for _ in 0..rays_per_glyph {
+                // A point near the figure, a direction, an origin up to 3 sizes back;
+                // or, half the time, a line exactly through a piece's vertex along an
+                // axis, a diagonal or a slope on a bin boundary.
+                let special = rnd() < 0.5;
+                let (o, e, l0) = if special {
+                    let pc = &fig.pieces[(rnd() * fig.pieces.len() as f64) as usize];
+                    let ns = bins.fams[0].ns as f64;
+                    let k = (rnd() * (ns + 1.0)).floor();
+                    let s_k = -1.0 + 2.0 * k / ns;
+                    let sign = if rnd() < 0.5 { 1.0 } else { -1.0 };
+                    let e = match (rnd() * 6.0) as u32 {
+                        0 => Vec2::new(1.0, 0.0),
+                        1 => Vec2::new(0.0, 1.0),
+                        2 => Vec2::new(1.0, 1.0),
+                        3 => Vec2::new(1.0, -1.0),
+                        4 => Vec2::new(1.0, s_k),
+                        _ => Vec2::new(s_k, 1.0),
+                    } * sign;
+                    (pc.p[0], e, size * (4.0 * rnd() - 2.0))
+                } else {
+                    let p = Point::new(
+                        lo.x + (hi.x - lo.x) * (1.4 * rnd() - 0.2),
+                        lo.y + (hi.y - lo.y) * (1.4 * rnd() - 0.2),
                     );
-                    // Nearest-hit form: the first crossings agree.
-                    let mut near = Vec::new();
-                    let mut l = Line {
-                        shrink: Shrink::Lower,
-                        ..line
-                    };
-                    bins.stretch_query(&fig, &mut l, (l0, l1), &mut near, &mut ());
-                    let near = sorted(near);
-                    let first = |v: &[Crossing]| -> Vec<Crossing> {
-                        v.iter().filter(|c| c.g == v[0].g).copied().collect()
-                    };
-                    assert_eq!(near.is_empty(), by_runs.is_empty());
-                    if !near.is_empty() {
-                        assert_eq!(first(&near), first(&by_runs), "glyph '{}'", g.name);
-                    }
-                    checked += 1;
+                    let ang = rnd() * std::f64::consts::TAU;
+                    let d = Vec2::new(ang.cos(), ang.sin());
+                    let e = d / d.x.abs().max(d.y.abs());
+                    (p - e * (3.0 * size * rnd()), e, 4.0 * size * rnd())
+                };
+                let ee = e.dot(e);
+                // A stretch somewhere along the line, sometimes unbounded.
+                let l1 = if rnd() < 0.2 {
+                    f64::INFINITY
+                } else {
+                    l0 + 2.0 * size * rnd()
+                };
+                let line = Line {
+                    o,
+                    e,
+                    g_a: l0 * ee,
+                    g_b: l1 * ee,
+                    shrink: Shrink::Off,
+                };
+                let mut by_bins = Vec::new();
+                let mut l = line;
+                assert!(bins.stretch_query(fig, &mut l, (l0, l1), &mut by_bins, &mut ()));
+                let mut by_runs = Vec::new();
+                let mut l = line;
+                fig.line_query::<false, _, _>(&mut l, &mut by_runs, &mut ());
+                let (by_bins, by_runs) = (sorted(by_bins), sorted(by_runs));
+                assert_eq!(
+                    by_bins,
+                    by_runs,
+                    "{}: glyph '{}', line {line:?}",
+                    path.display(),
+                    name
+                );
+                // Nearest-hit form: the first crossings agree.
+                let mut near = Vec::new();
+                let mut l = Line {
+                    shrink: Shrink::Lower,
+                    ..line
+                };
+                bins.stretch_query(fig, &mut l, (l0, l1), &mut near, &mut ());
+                let near = sorted(near);
+                let first = |v: &[Crossing]| -> Vec<Crossing> {
+                    v.iter().filter(|c| c.g == v[0].g).copied().collect()
+                };
+                assert_eq!(near.is_empty(), by_runs.is_empty());
+                if !near.is_empty() {
+                    assert_eq!(first(&near), first(&by_runs), "glyph '{}'", name);
                 }
+                checked += 1;
             }
-        }
+        });
         checked
     }
 
     #[test]
     fn bins_find_the_crossings_of_the_line_method_on_shipped_fonts() {
-        let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../fonts"));
-        let paths: Vec<_> = ["NimbusRoman-Regular.ppf", "Musica.ppf"]
-            .iter()
-            .map(|f| dir.join(f))
-            .filter(|p| p.exists())
-            .collect();
-        if paths.is_empty() {
-            eprintln!("SKIPPED: no shipped fonts in {}", dir.display());
-            return;
+        let paths = crate::test_support::shipped_fonts(&["NimbusRoman-Regular.ppf", "Musica.ppf"]);
+        if !paths.is_empty() {
+            assert!(check_fonts(&paths, 40) > 10_000);
         }
-        assert!(check_fonts(&paths, 40) > 10_000);
     }
 
     #[test]
     fn bins_find_the_crossings_of_the_line_method_on_legacy_fonts() {
-        let dir = std::path::Path::new(concat!(
-            env!("CARGO_MANIFEST_DIR"),
-            "/../../../shared/rtrace/fonts"
-        ));
-        let Ok(entries) = std::fs::read_dir(dir) else {
-            eprintln!("SKIPPED: {} not found", dir.display());
-            return;
-        };
-        let mut paths: Vec<_> = entries
-            .filter_map(|e| e.ok().map(|e| e.path()))
-            .filter(|p| p.extension().is_some_and(|x| x == "ppf"))
-            .collect();
-        paths.sort();
-        assert!(check_fonts(&paths, 40) > 10_000);
+        let paths = crate::test_support::legacy_fonts();
+        if !paths.is_empty() {
+            assert!(check_fonts(&paths, 40) > 10_000);
+        }
     }
 }

@@ -214,13 +214,7 @@ mod tests {
     /// through its element parameter), chained bit for bit, each inside its end points' box.
     #[test]
     fn halved_pieces_trace_the_original_curve() {
-        let mut state = 0x1234_5678u64;
-        let mut rnd = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_support::uniform(0x1234_5678);
         for _ in 0..500 {
             let mut p = || Point::new(rnd() * 2.0 - 1.0, rnd() * 2.0 - 1.0);
             let c = CubicBez::new(p(), p(), p(), p());

@@ -389,13 +389,7 @@ mod tests {
         let glyph = Glyph::new("ring", vec![circle(0.5, 0.5, 0.4), circle(0.5, 0.5, 0.2)]);
         let fig = PreparedFigure::new(&glyph, FillRule::EvenOdd).unwrap();
         let grid = fig.grid.as_ref().expect("grid");
-        let mut state = 0x1234_5678_9abc_def0u64;
-        let mut rnd = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rnd = crate::test_support::uniform(0x1234_5678_9abc_def0);
         let (mut decided, mut certified) = (0, 0);
         for _ in 0..20_000 {
             let p = Point::new(rnd() * 1.2 - 0.1, rnd() * 1.2 - 0.1);

@@ -66,59 +66,35 @@ pub(super) fn cells_pointwise(
 fn check_fonts(paths: &[std::path::PathBuf]) -> usize {
     use super::{Grid, CELLS_PER_PIECE};
     let mut checked = 0;
-    for path in paths {
-        let font = prismtext_ppf::read_ppf(path).expect("font");
-        for g in &font.glyphs {
-            let Ok(fig) = PreparedFigure::new(g, font.info.fill_rule) else {
-                continue;
-            };
-            let fast = Grid::build_with(&fig, CELLS_PER_PIECE, true).map(|g| (g.cells, g.ids));
-            let slow = cells_pointwise(&fig, CELLS_PER_PIECE, true);
-            assert!(
-                fast == slow,
-                "{}: glyph '{}': the grids differ",
-                path.display(),
-                g.name
-            );
-            checked += 1;
-        }
-    }
+    crate::test_support::for_each_figure(paths, |path, name, fig| {
+        let fast = Grid::build_with(fig, CELLS_PER_PIECE, true).map(|g| (g.cells, g.ids));
+        let slow = cells_pointwise(fig, CELLS_PER_PIECE, true);
+        assert!(
+            fast == slow,
+            "{}: glyph '{name}': the grids differ",
+            path.display()
+        );
+        checked += 1;
+    });
     checked
 }
 
 #[test]
 fn row_batched_build_equals_pointwise_build_on_shipped_fonts() {
-    let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../fonts"));
-    let paths: Vec<_> = [
+    let paths = crate::test_support::shipped_fonts(&[
         "NimbusRoman-Regular.ppf",
         "Musica.ppf",
         "DejaVuSansMono.ppf",
-    ]
-    .iter()
-    .map(|f| dir.join(f))
-    .filter(|p| p.exists())
-    .collect();
-    if paths.is_empty() {
-        eprintln!("SKIPPED: no shipped fonts in {}", dir.display());
-        return;
+    ]);
+    if !paths.is_empty() {
+        assert!(check_fonts(&paths) > 1000);
     }
-    assert!(check_fonts(&paths) > 1000);
 }
 
 #[test]
 fn row_batched_build_equals_pointwise_build_on_legacy_fonts() {
-    let dir = std::path::Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/rtrace/fonts"
-    ));
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        eprintln!("SKIPPED: {} not found", dir.display());
-        return;
-    };
-    let mut paths: Vec<_> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "ppf"))
-        .collect();
-    paths.sort();
-    assert!(check_fonts(&paths) > 1000);
+    let paths = crate::test_support::legacy_fonts();
+    if !paths.is_empty() {
+        assert!(check_fonts(&paths) > 1000);
+    }
 }
