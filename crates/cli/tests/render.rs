@@ -430,3 +430,37 @@ fn shipped_scenes_render() {
         assert_eq!(png_size(&out).0, 64);
     }
 }
+
+#[test]
+fn an_outline_out_of_range_fails_naming_the_font_and_glyph() {
+    // A glyph 1e-40 em across: too small for the prism core's tolerances, an error (not a
+    // silently wrong picture), and no output file.
+    let d = temp_dir("tinyglyph");
+    std::fs::write(
+        d.join("tiny.ppf"),
+        "/A\n1\n3\nl 0 0\nl 1e-40 0\nl 0 1e-40\n",
+    )
+    .unwrap();
+    let out = d.join("x.png");
+    let r = bin()
+        .args([
+            "text",
+            "A",
+            "--font",
+            d.join("tiny.ppf").to_str().unwrap(),
+            "-o",
+            out.to_str().unwrap(),
+            "--width",
+            "40",
+            "--quiet",
+        ])
+        .output()
+        .unwrap();
+    assert_eq!(r.status.code(), Some(1));
+    let err = String::from_utf8_lossy(&r.stderr);
+    assert!(
+        err.contains("tiny.ppf: glyph 'A'") && err.contains("out of range"),
+        "{err}"
+    );
+    assert!(!out.exists());
+}

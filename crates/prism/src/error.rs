@@ -30,6 +30,22 @@ pub enum Error {
         /// Element index within the contour.
         element: u32,
     },
+    /// The outline's size or coordinates (em units) lie outside the range the exact arithmetic
+    /// is checked for: squared distances of its tolerances would under- or overflow.
+    #[error(
+        "figure out of range: size {size:e} em at coordinates up to {magnitude:e} em (supported: \
+         size at least {min:e}, coordinates below {max:e})"
+    )]
+    FigureOutOfRange {
+        /// Largest extent of the outline's box.
+        size: f64,
+        /// Largest absolute coordinate of the box.
+        magnitude: f64,
+        /// Smallest supported size.
+        min: f64,
+        /// Largest supported coordinate.
+        max: f64,
+    },
     /// The figure is too large to be indexed (more than `u32::MAX` contours or pieces).
     #[error("figure too large: {what}")]
     FigureTooLarge {

@@ -27,7 +27,7 @@ mod stats;
 mod test_support;
 
 pub use error::Error;
-pub use figure::PreparedFigure;
+pub use figure::{PreparedFigure, MAX_FIGURE_COORDINATE, MIN_FIGURE_SIZE};
 pub use glam::DVec3;
 pub use hit::{Hit, HitPart};
 pub use instance::PrismInstance;

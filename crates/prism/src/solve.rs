@@ -59,6 +59,10 @@ const MAX_ITERS: u32 = 80;
 /// values themselves are `f_lo` and `f_hi`. Returns the root and the number of iterations.
 /// The bracket is kept by class (`f >= 0` versus `f < 0`), the same predicate the crossing count
 /// uses, so the answer always lies where the class changes.
+// The stop test multiplies five values of the size of `f`, so it needs them far from the
+// under- and overflow limits: `PreparedFigure::new` refuses outlines outside 1e-30..1e30 em.
+// A piece whose values are still below ~1e-62 (it lies within that distance of the line
+// throughout) may stop at once, anywhere in its bracket: an error below 1e-62 em.
 #[inline]
 pub(crate) fn bracketed_root(
     f: &Cubic,

@@ -4,7 +4,7 @@ mod common;
 
 use common::*;
 use prismtext_ppf::FillRule;
-use prismtext_prism::{reference, DVec3, HitPart, Ray};
+use prismtext_prism::{reference, DVec3, HitPart, PreparedFigure, Ray};
 
 #[test]
 fn head_on_ray_through_box() {
@@ -207,4 +207,86 @@ fn rays_from_far_away_agree_with_the_same_rays_from_nearby() {
         }
     }
     assert!(far_runs > 100 && near_bins > 100, "{far_runs} {near_bins}");
+}
+
+/// The ring with its em coordinates scaled by `s` and shifted by `shift` em.
+fn ring_scaled(s: f64, shift: f64) -> prismtext_ppf::Glyph {
+    use prismtext_ppf::{Contour, Element, Glyph};
+    let map = |p: kurbo::Point| kurbo::Point::new(p.x * s + shift, p.y * s + shift);
+    let g = ring_glyph();
+    let contours = g
+        .contours
+        .iter()
+        .map(|c| {
+            Contour::new(
+                c.elements
+                    .iter()
+                    .map(|e| match *e {
+                        Element::Line { start } => Element::Line { start: map(start) },
+                        Element::Cubic { start, c1, c2 } => Element::Cubic {
+                            start: map(start),
+                            c1: map(c1),
+                            c2: map(c2),
+                        },
+                    })
+                    .collect(),
+            )
+        })
+        .collect();
+    Glyph::new("ring-scaled", contours)
+}
+
+/// Outlines whose em coordinates are tiny, huge or far from their origin, placed so that the
+/// world solid is the same: the same crossings (the grid, the bins and the runs all work in
+/// units relative to the figure). Beyond the supported range preparing is an error.
+#[test]
+fn outlines_at_extreme_em_scales_give_the_same_crossings() {
+    for (s, shift) in [(1e-150, 0.0), (1e150, 0.0), (1.0, 1e31)] {
+        let err = PreparedFigure::new(&ring_scaled(s, shift), FillRule::EvenOdd).unwrap_err();
+        assert!(
+            matches!(err, prismtext_prism::Error::FigureOutOfRange { .. }),
+            "{err}"
+        );
+    }
+    let base = instance(&ring_glyph(), FillRule::EvenOdd, oblique_placement());
+    let b = base.bounds();
+    for (s, shift) in [
+        (1e-29, 0.0),
+        (1e-25, 0.0),
+        (1e25, 0.0),
+        (1e29, 0.0),
+        (1.0, 1e6),
+        (1e-3, -3e4),
+    ] {
+        let p = oblique_placement();
+        // world = origin + u x + v y + w z with u = s u' + shift: undo it in the placement.
+        let placement = prismtext_prism::Placement {
+            origin: p.origin - (p.x_axis + p.y_axis) * (shift / s),
+            x_axis: p.x_axis / s,
+            y_axis: p.y_axis / s,
+            z_axis: p.z_axis,
+        };
+        let inst = instance(&ring_scaled(s, shift), FillRule::EvenOdd, placement);
+        let mut rng = Rng(5);
+        for _ in 0..500 {
+            let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+            let dir = rng.unit();
+            let ray = Ray::new(target - dir * 3.0, dir);
+            let (mut h0, mut h1) = (Vec::new(), Vec::new());
+            base.intersect_all(&ray, 0.0, f64::INFINITY, &mut h0);
+            inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut h1);
+            assert_eq!(
+                h0.len(),
+                h1.len(),
+                "s = {s}, shift = {shift}: {h0:?} vs {h1:?}"
+            );
+            for (a, c) in h0.iter().zip(&h1) {
+                assert_eq!(a.entering, c.entering);
+                assert!(
+                    (a.t - c.t).abs() < 1e-6 * (1.0 + a.t.abs()),
+                    "s = {s}, shift = {shift}: {a:?} vs {c:?}"
+                );
+            }
+        }
+    }
 }

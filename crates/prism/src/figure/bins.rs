@@ -229,6 +229,10 @@ impl Family {
         let (ns, nv) = (side, side);
         let dv = (v1 - v0) / nv as f64;
         let inv_dv = 1.0 / dv;
+        if !(inv_dv.is_finite() && dv > 0.0) {
+            // A figure too small (or too large) for the bins' arithmetic: the runs serve.
+            return None;
+        }
         let u_range: Vec<(f64, f64)> = fig
             .pieces
             .iter()

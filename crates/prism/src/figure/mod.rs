@@ -12,6 +12,11 @@ use prismtext_ppf::{Element, FillRule, Glyph, Segment};
 
 use crate::Error;
 
+/// Smallest outline size (em) accepted by [`PreparedFigure::new`].
+pub const MIN_FIGURE_SIZE: f64 = 1e-30;
+/// Largest absolute outline coordinate (em) accepted by [`PreparedFigure::new`].
+pub const MAX_FIGURE_COORDINATE: f64 = 1e30;
+
 /// A glyph outline prepared for ray queries (em units, the glyph's own 2D frame).
 #[derive(Clone, Debug)]
 pub struct PreparedFigure {
@@ -74,6 +79,21 @@ impl PreparedFigure {
             segments.push(contour.segments().collect());
         }
         let bounds = glyph.bounding_box().unwrap_or(Rect::ZERO);
+        // Tolerances are relative (1e-6 of the size) and compared as squares: keep them normal.
+        let size = bounds.width().max(bounds.height());
+        let magnitude = bounds
+            .x0
+            .abs()
+            .max(bounds.x1.abs())
+            .max(bounds.y0.abs().max(bounds.y1.abs()));
+        if (size > 0.0 && size < MIN_FIGURE_SIZE) || magnitude > MAX_FIGURE_COORDINATE {
+            return Err(Error::FigureOutOfRange {
+                size,
+                magnitude,
+                min: MIN_FIGURE_SIZE,
+                max: MAX_FIGURE_COORDINATE,
+            });
+        }
         let mut pieces = Vec::new();
         for (ci, contour) in segments.iter().enumerate() {
             for (ei, seg) in contour.iter().enumerate() {
@@ -81,7 +101,6 @@ impl PreparedFigure {
             }
         }
         let base_pieces = pieces.len();
-        let size = (bounds.x1 - bounds.x0).max(bounds.y1 - bounds.y0);
         piece::split_large(&mut pieces, piece::SPLIT_DIAG_REL * size);
         if pieces.len() > u32::MAX as usize / 2 {
             return Err(Error::FigureTooLarge { what: "pieces" });

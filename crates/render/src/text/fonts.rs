@@ -129,7 +129,7 @@ impl LoadedFont {
                 let g = self.glyph(index)?;
                 PreparedFigure::new(g, self.font.info.fill_rule)
                     .map(Arc::new)
-                    .map_err(|e| e.to_string())
+                    .map_err(|e| format!("{}: glyph '{}': {e}", self.path.display(), g.name))
             })
             .clone()
     }

@@ -353,9 +353,11 @@ impl PreparedFigure {
                 .map(|(i, q)| (q.row as usize, i as u32)),
         );
         let b = self.bounds;
-        // The line starts and ends outside the figure's box: winding 0 at its start.
-        let x0 = b.x0 - (b.x1 - b.x0) - 1.0;
-        let x1 = b.x1 + (b.x1 - b.x0) + 1.0;
+        // The line starts and ends outside the figure's box: winding 0 at its start. (Offsets
+        // relative to the figure: an absolute one would swamp the positions of a tiny outline.)
+        let span = (b.x1 - b.x0).max(b.y1 - b.y0).max(f64::MIN_POSITIVE);
+        let x0 = b.x0 - 2.0 * span;
+        let x1 = b.x1 + 2.0 * span;
         let mut xs: Vec<Crossing> = Vec::new();
         for r in 0..rows as usize {
             let row = &order[starts[r] as usize..starts[r + 1] as usize];

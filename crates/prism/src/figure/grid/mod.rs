@@ -383,42 +383,56 @@ mod tests {
 
     /// The certified grid winding agrees with the exact geometry of a ring (two circles, even-odd)
     /// at random points away from the outline, through random query lines, and certifies almost
-    /// all of them.
+    /// all of them; at 1 em and at extreme em scales (the grid works in units of the figure).
     #[test]
     fn grid_winding_matches_ring_geometry() {
-        let glyph = Glyph::new("ring", vec![circle(0.5, 0.5, 0.4), circle(0.5, 0.5, 0.2)]);
-        let fig = PreparedFigure::new(&glyph, FillRule::EvenOdd).unwrap();
-        let grid = fig.grid.as_ref().expect("grid");
-        let mut rnd = crate::test_support::uniform(0x1234_5678_9abc_def0);
-        let (mut decided, mut certified) = (0, 0);
-        for _ in 0..20_000 {
-            let p = Point::new(rnd() * 1.2 - 0.1, rnd() * 1.2 - 0.1);
-            let rho = (p - Point::new(0.5, 0.5)).hypot();
-            if (rho - 0.4).abs() < 1e-3 || (rho - 0.2).abs() < 1e-3 {
-                continue;
+        for scale in [1.0, 1e-29, 1e29] {
+            let glyph = Glyph::new(
+                "ring",
+                vec![
+                    circle(0.5 * scale, 0.5 * scale, 0.4 * scale),
+                    circle(0.5 * scale, 0.5 * scale, 0.2 * scale),
+                ],
+            );
+            let fig = PreparedFigure::new(&glyph, FillRule::EvenOdd).unwrap();
+            let grid = fig.grid.as_ref().expect("grid");
+            let mut rnd = crate::test_support::uniform(0x1234_5678_9abc_def0);
+            let (mut decided, mut certified) = (0, 0);
+            for _ in 0..20_000 {
+                let p = Point::new(rnd() * 1.2 - 0.1, rnd() * 1.2 - 0.1);
+                let rho = (p - Point::new(0.5, 0.5)).hypot();
+                if (rho - 0.4).abs() < 1e-3 || (rho - 0.2).abs() < 1e-3 {
+                    continue;
+                }
+                decided += 1;
+                let want = rho > 0.2 && rho < 0.4;
+                let p = Point::new(p.x * scale, p.y * scale);
+                let ang = rnd() * std::f64::consts::TAU;
+                let d = Vec2::new(ang.cos(), ang.sin());
+                let e = d / d.x.abs().max(d.y.abs());
+                let o = p - e * (rnd() * 3.0 * scale);
+                let line = Line {
+                    o,
+                    e,
+                    g_a: e.dot(p - o),
+                    g_b: f64::INFINITY,
+                    shrink: Shrink::Off,
+                };
+                if let Some(w) = grid.winding(&fig, p, &line, 1.5 * grid.eta, &mut ()) {
+                    certified += 1;
+                    assert_eq!(
+                        FillRule::EvenOdd.is_inside(w),
+                        want,
+                        "scale {scale}, p = {p:?}: grid {w}, line method {}",
+                        fig.winding_2d(p)
+                    );
+                    assert_eq!(w, fig.winding_2d(p), "scale {scale}, p = {p:?}");
+                }
             }
-            decided += 1;
-            let want = rho > 0.2 && rho < 0.4;
-            let ang = rnd() * std::f64::consts::TAU;
-            let d = Vec2::new(ang.cos(), ang.sin());
-            let e = d / d.x.abs().max(d.y.abs());
-            let o = p - e * (rnd() * 3.0);
-            let line = Line {
-                o,
-                e,
-                g_a: e.dot(p - o),
-                g_b: f64::INFINITY,
-                shrink: Shrink::Off,
-            };
-            if let Some(w) = grid.winding(&fig, p, &line, 1.5 * grid.eta, &mut ()) {
-                certified += 1;
-                assert_eq!(FillRule::EvenOdd.is_inside(w), want, "p = {p:?}");
-                assert_eq!(w, fig.winding_2d(p), "p = {p:?}");
-            }
+            assert!(
+                certified as f64 >= 0.999 * decided as f64,
+                "scale {scale}: {certified} of {decided}"
+            );
         }
-        assert!(
-            certified as f64 >= 0.999 * decided as f64,
-            "{certified} of {decided}"
-        );
     }
 }
