@@ -277,19 +277,32 @@ impl Family {
         for k in 0..bins {
             start[k + 1] += start[k];
         }
-        let mut ids = vec![0u8; pairs.len()];
-        let mut fill = start.clone();
-        for &(k, id) in &pairs {
-            ids[fill[k as usize] as usize] = id;
-            fill[k as usize] += 1;
+        // Each bin's lists in order of the pieces' u-range starts (ids) and ends, decreasing
+        // (ids_down): the pairs are filled piece by piece in those two orders (a stable fill, so
+        // ties stay in piece order), with no sort per bin. `pairs` is grouped by piece.
+        let mut first = vec![0usize; u_range.len() + 1];
+        for &(_, id) in &pairs {
+            first[id as usize + 1] += 1;
         }
-        let mut ids_down = ids.clone();
-        for k in 0..bins {
-            let r = start[k] as usize..start[k + 1] as usize;
-            ids[r.clone()]
-                .sort_by(|&a, &b| u_range[a as usize].0.total_cmp(&u_range[b as usize].0));
-            ids_down[r].sort_by(|&a, &b| u_range[b as usize].1.total_cmp(&u_range[a as usize].1));
+        for i in 0..u_range.len() {
+            first[i + 1] += first[i];
         }
+        let fill_in = |order: &[usize]| {
+            let mut list = vec![0u8; pairs.len()];
+            let mut fill = start.clone();
+            for &i in order {
+                for &(k, id) in &pairs[first[i]..first[i + 1]] {
+                    list[fill[k as usize] as usize] = id;
+                    fill[k as usize] += 1;
+                }
+            }
+            list
+        };
+        let mut order: Vec<usize> = (0..u_range.len()).collect();
+        order.sort_by(|&a, &b| u_range[a].0.total_cmp(&u_range[b].0));
+        let ids = fill_in(&order);
+        order.sort_by(|&a, &b| u_range[b].1.total_cmp(&u_range[a].1).then(a.cmp(&b)));
+        let ids_down = fill_in(&order);
         Some(Family {
             u_c,
             v_c,
