@@ -79,6 +79,8 @@ fn the_message_names_glyph_and_contours() {
 fn duplicates_far_coordinates_and_kerning() {
     assert_eq!(codes(&format!("/a\n1\n{SQUARE}/a\n1\n{SQUARE}")), ["W0101"]);
     assert_eq!(codes("/a\n1\n3\nl 0 0\nl 100 0\nl 0 1\n"), ["W0107"]);
+    assert_eq!(codes("/a\n1\n3\nl 0 0\nl 1e-40 0\nl 0 1e-40\n"), ["W0109"]);
+    assert!(codes("/a\n1\n3\nl 0 0\nl 1e-20 0\nl 0 1e-20\n").is_empty());
     assert_eq!(codes(&format!("/a\n1\n{SQUARE}kern b -0.1\n")), ["W0108"]);
     assert!(codes(&format!("/a\n1\n{SQUARE}kern a -0.1\n")).is_empty());
 }

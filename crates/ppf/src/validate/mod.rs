@@ -96,6 +96,11 @@ pub const WARNING_CODES: &[(&str, &str, &str)] = &[
         "a kerning pair names a glyph the font lacks",
     ),
     (
+        "W0109",
+        "tiny-outline",
+        "an outline smaller than 1e-30 em across: the renderer refuses it",
+    ),
+    (
         "W0201",
         "duplicate-code",
         "an encoding maps a code twice; the first mapping is used",
@@ -183,6 +188,9 @@ impl Diagnostic {
 /// Bounds beyond which coordinates are "far outside the em box", em units.
 const EM_BOX_MIN: f64 = -2.0;
 const EM_BOX_MAX: f64 = 3.0;
+/// Outlines smaller than this (em) are refused by the prism core (its relative tolerances'
+/// squares would underflow): `prismtext_prism::MIN_FIGURE_SIZE`.
+const TINY_OUTLINE_EM: f64 = 1e-30;
 
 /// Checks a parsed font. `map` must come from parsing the same text.
 pub fn check_font(font: &Font, map: &FontSourceMap) -> Vec<Diagnostic> {
@@ -256,6 +264,18 @@ pub fn check_font(font: &Font, map: &FontSourceMap) -> Vec<Diagnostic> {
                         rec_len,
                     ));
                 }
+            }
+        }
+        if let Some(b) = glyph.bounding_box() {
+            let size = b.width().max(b.height());
+            if size > 0.0 && size < TINY_OUTLINE_EM {
+                out.push(Diagnostic::warning(
+                    "W0109",
+                    Some(name),
+                    format!("glyph '{name}' is only {size:e} em across: below {TINY_OUTLINE_EM:e} em the renderer refuses it"),
+                    spans.name,
+                    spans.name_len,
+                ));
             }
         }
         let polys: Vec<geometry::Polyline> = glyph.contours.iter().map(geometry::flatten).collect();
