@@ -14,6 +14,7 @@
 use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
 
+use crate::figure::grid::QuickWinding;
 use crate::figure::query::{fmax, Crossing, CrossingSink, Line, Reach, Shrink};
 use crate::stats::Sink;
 use crate::{Hit, HitPart, PreparedFigure, Ray};
@@ -131,9 +132,9 @@ pub(crate) fn intersect_local<S: Sink>(
     let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);
     let quick = match &fig.grid {
         Some(grid) if a.is_finite() => grid.quick_winding(p_a),
-        _ => Err(None),
+        _ => QuickWinding::NotFinite,
     };
-    if let Ok(w) = quick {
+    if let QuickWinding::Known(w) = quick {
         if nearest && caps.start_cap && fig.fill_rule().is_inside(w) {
             sink.count(|s| s.rays_grid_winding += 1);
             entry_cap(&caps, true, &mut emit);
@@ -154,15 +155,7 @@ pub(crate) fn intersect_local<S: Sink>(
     // searched (and a ray entering through a cap inside the figure needs no search at all).
     if a.is_finite() {
         if let Some(grid) = &fig.grid {
-            let w = match quick {
-                Ok(w) => Some(w),
-                Err(Some(cell)) => {
-                    let eta_g = 1.5 * grid.eta + 1e-12 * line.g_a.abs();
-                    grid.winding_near(fig, p_a, &line, eta_g, cell, sink)
-                }
-                Err(None) => None,
-            };
-            if let Some(w) = w {
+            if let Some(w) = grid.finish_winding(fig, quick, p_a, &line, sink) {
                 sink.count(|s| s.rays_grid_winding += 1);
                 stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
                 return;
@@ -178,8 +171,7 @@ pub(crate) fn intersect_local<S: Sink>(
                     ..line
                 };
                 let p_b = Point::new(o.x + b * d.x, o.y + b * d.y);
-                let eta_b = 1.5 * grid.eta + 1e-12 * at_b.g_a.abs();
-                if let Some(w_b) = grid.winding(fig, p_b, &at_b, eta_b, sink) {
+                if let Some(w_b) = grid.winding(fig, p_b, &at_b, sink) {
                     sink.count(|s| s.rays_grid_winding_at_end += 1);
                     let mut buf = CrossBuf::default();
                     let mut full = line;

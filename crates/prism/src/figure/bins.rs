@@ -5,7 +5,7 @@
 //! y-dominant (`u = y`, `v = x`); in its family it is `v = v_c + s (u - u_c)` with slope
 //! `s = e_v e_u ∈ [-1, 1]` (exact: `e_u = ±1`) and `v_c` its offset at the figure's centre
 //! `u_c`. Each family's `(s, v_c)` rectangle is cut into bins, and each bin lists every piece
-//! whose box some line of the bin meets (padded), in increasing `u`. A query then tests only
+//! whose box some line of the bin meets (padded), in ray order for either direction. A query then tests only
 //! the pieces of one bin whose u-range meets its stretch: no column or row indices, no cell
 //! lists, no visited mask.
 //!
@@ -16,7 +16,7 @@
 //! within [`FAR_REL`] sizes of the figure; a farther line takes the runs' line method.
 
 use super::query::{fmax, fmin, piece_step, CrossingSink, Line};
-use super::PreparedFigure;
+use super::{group_by_key, PreparedFigure};
 use crate::stats::Sink;
 
 /// Bins' padding, relative to the figure's size (or its coordinates' magnitude if larger).
@@ -24,8 +24,8 @@ const PAD_REL: f64 = 1e-9;
 /// Lines through a point farther than this (in figure sizes, L1 from the centre) take the
 /// runs: the rounding of their offset could approach the padding.
 const FAR_REL: f64 = 1e5;
-/// Padding of the stretch's u-range (relative to the figure's size; 4 `eta`, as the grid's).
-const STRETCH_PAD_REL: f64 = 4e-6;
+/// Padding of the stretch's u-range, relative to the figure's size: 4 `eta`, as the grid's.
+const STRETCH_PAD_REL: f64 = 4.0 * super::grid::ETA_REL;
 /// Bins per axis of a family: about this many per √pieces (before the halving of long ones).
 const BINS_PER_ROOT_PIECE: f64 = 4.0;
 /// Most bins per axis.
@@ -42,11 +42,11 @@ struct Family {
     v0: f64,
     /// Bins per unit of offset.
     inv_dv: f64,
-    /// `ns / 2`: bins per unit of slope.
-    half_ns: f64,
-    ns: u32,
-    nv: u32,
-    /// `ns * nv + 1` list starts (bin `js * nv + jv`).
+    /// `side / 2`: bins per unit of slope.
+    half_side: f64,
+    /// Bins along the slope and along the offset.
+    side: u32,
+    /// `side² + 1` list starts (bin `js * side + jv`).
     start: Vec<u16>,
     /// Each bin's pieces by increasing u-range start (for lines going towards +u)...
     ids: Vec<u8>,
@@ -133,11 +133,11 @@ impl LineBins {
         let slope = e_v * e_u;
         let jv = (o_v + (fam.u_c - o_u) * slope - fam.v0) * fam.inv_dv;
         // Outside every bin: the line meets no piece's box.
-        if !(jv >= 0.0 && jv < fam.nv as f64) {
+        if !(jv >= 0.0 && jv < fam.side as f64) {
             return true;
         }
-        let js = (((slope + 1.0) * fam.half_ns) as u32).min(fam.ns - 1);
-        let k = (js * fam.nv + jv as u32) as usize;
+        let js = (((slope + 1.0) * fam.half_side) as u32).min(fam.side - 1);
+        let k = (js * fam.side + jv as u32) as usize;
         let range = fam.start[k] as usize..fam.start[k + 1] as usize;
         let (u0, u1) = (o_u + e_u * lambda_a, o_u + e_u * lambda_b);
         let pad = self.stretch_pad;
@@ -226,25 +226,23 @@ impl Family {
         // Every line of slope within [-1, 1] meeting the pieces' box has its offset in here.
         let v0 = lo_v - half_w - 2.0 * pad;
         let v1 = hi_v + half_w + 2.0 * pad;
-        let (ns, nv) = (side, side);
-        let dv = (v1 - v0) / nv as f64;
+        let dv = (v1 - v0) / side as f64;
         let inv_dv = 1.0 / dv;
         if !(inv_dv.is_finite() && dv > 0.0) {
             // A figure too small (or too large) for the bins' arithmetic: the runs serve.
             return None;
         }
-        let u_range: Vec<(f64, f64)> = fig
-            .pieces
-            .iter()
-            .map(|pc| (uv(pc.lo()).0, uv(pc.hi()).0))
-            .collect();
-        let mut pairs: Vec<(u32, u8)> = Vec::new();
+        let j = |v: f64| (((v - v0) * inv_dv).floor().max(0.0) as usize).min(side - 1);
+        // (bin, piece) pairs, grouped by piece: `first[i]..first[i + 1]` are piece i's.
+        let mut pairs: Vec<(usize, u8)> = Vec::new();
+        let mut first = Vec::with_capacity(fig.pieces.len() + 1);
         for (i, pc) in fig.pieces.iter().enumerate() {
+            first.push(pairs.len());
             let ((pu0, pv0), (pu1, pv1)) = (uv(pc.lo()), uv(pc.hi()));
-            for js in 0..ns {
+            for js in 0..side {
                 // The bin's slopes, widened beyond the rounding of the query's bin index.
-                let s0 = -1.0 + 2.0 * js as f64 / ns as f64 - 1e-12;
-                let s1 = -1.0 + 2.0 * (js + 1) as f64 / ns as f64 + 1e-12;
+                let s0 = -1.0 + 2.0 * js as f64 / side as f64 - 1e-12;
+                let s1 = -1.0 + 2.0 * (js + 1) as f64 / side as f64 + 1e-12;
                 // s (u - u_c) over the bin's slopes and the box's u-range: bilinear, so its
                 // extremes are at the corners.
                 let c = [
@@ -257,60 +255,47 @@ impl Family {
                 let mx = c.iter().copied().fold(f64::NEG_INFINITY, f64::max);
                 // Offsets v_c of the lines that meet the padded box.
                 let (a, b) = (pv0 - mx - pad, pv1 - mn + pad);
-                let j = |v: f64| (((v - v0) * inv_dv).floor().max(0.0) as usize).min(nv - 1);
                 if b < v0 || a > v1 {
                     continue;
                 }
                 for jv in j(a)..=j(b) {
-                    pairs.push(((js * nv + jv) as u32, i as u8));
+                    pairs.push((js * side + jv, i as u8));
                 }
             }
         }
+        first.push(pairs.len());
         if pairs.len() > u16::MAX as usize {
             return None;
         }
-        let bins = ns * nv;
-        let mut start = vec![0u16; bins + 1];
-        for &(k, _) in &pairs {
-            start[k as usize + 1] += 1;
-        }
-        for k in 0..bins {
-            start[k + 1] += start[k];
-        }
-        // Each bin's lists in order of the pieces' u-range starts (ids) and ends, decreasing
-        // (ids_down): the pairs are filled piece by piece in those two orders (a stable fill, so
-        // ties stay in piece order), with no sort per bin. `pairs` is grouped by piece.
-        let mut first = vec![0usize; u_range.len() + 1];
-        for &(_, id) in &pairs {
-            first[id as usize + 1] += 1;
-        }
-        for i in 0..u_range.len() {
-            first[i + 1] += first[i];
-        }
-        let fill_in = |order: &[usize]| {
-            let mut list = vec![0u8; pairs.len()];
-            let mut fill = start.clone();
-            for &i in order {
-                for &(k, id) in &pairs[first[i]..first[i + 1]] {
-                    list[fill[k as usize] as usize] = id;
-                    fill[k as usize] += 1;
-                }
-            }
-            list
+        // Each bin's lists in order of the pieces' u-range starts (ids) and of their ends,
+        // decreasing (ids_down): the pairs grouped by bin, stably, taken piece by piece in
+        // those two orders (ties stay in piece order).
+        let by_bin = |order: &[usize]| {
+            group_by_key(
+                side * side,
+                order
+                    .iter()
+                    .flat_map(|&i| pairs[first[i]..first[i + 1]].iter().copied()),
+            )
         };
+        let u_range: Vec<(f64, f64)> = fig
+            .pieces
+            .iter()
+            .map(|pc| (uv(pc.lo()).0, uv(pc.hi()).0))
+            .collect();
         let mut order: Vec<usize> = (0..u_range.len()).collect();
         order.sort_by(|&a, &b| u_range[a].0.total_cmp(&u_range[b].0));
-        let ids = fill_in(&order);
+        let (starts, ids) = by_bin(&order);
         order.sort_by(|&a, &b| u_range[b].1.total_cmp(&u_range[a].1).then(a.cmp(&b)));
-        let ids_down = fill_in(&order);
+        let (_, ids_down) = by_bin(&order);
+        let start = starts.iter().map(|&s| s as u16).collect();
         Some(Family {
             u_c,
             v_c,
             v0,
             inv_dv,
-            half_ns: 0.5 * ns as f64,
-            ns: ns as u32,
-            nv: nv as u32,
+            half_side: 0.5 * side as f64,
+            side: side as u32,
             start,
             ids,
             ids_down,
@@ -349,7 +334,7 @@ mod tests {
                 let special = rnd() < 0.5;
                 let (o, e, l0) = if special {
                     let pc = &fig.pieces[(rnd() * fig.pieces.len() as f64) as usize];
-                    let ns = bins.fams[0].ns as f64;
+                    let ns = bins.fams[0].side as f64;
                     let k = (rnd() * (ns + 1.0)).floor();
                     let s_k = -1.0 + 2.0 * k / ns;
                     let sign = if rnd() < 0.5 { 1.0 } else { -1.0 };

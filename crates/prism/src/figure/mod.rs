@@ -308,6 +308,28 @@ impl PreparedFigure {
     }
 }
 
+/// Stable grouping by key (`0..keys`): the start of each key's run (`keys + 1` entries) and the
+/// values in key order.
+pub(crate) fn group_by_key<T: Copy + Default>(
+    keys: usize,
+    items: impl Iterator<Item = (usize, T)> + Clone,
+) -> (Vec<u32>, Vec<T>) {
+    let mut starts = vec![0u32; keys + 1];
+    for (k, _) in items.clone() {
+        starts[k + 1] += 1;
+    }
+    for k in 0..keys {
+        starts[k + 1] += starts[k];
+    }
+    let mut out = vec![T::default(); starts[keys] as usize];
+    let mut next = starts.clone();
+    for (k, v) in items {
+        out[next[k] as usize] = v;
+        next[k] += 1;
+    }
+    (starts, out)
+}
+
 /// A crossing sink for queries whose stretch is empty (point queries).
 struct NoCrossings;
 

@@ -10,7 +10,7 @@ use super::{
 };
 use crate::figure::piece::Piece;
 use crate::figure::query::{Crossing, Line, Reach, Shrink};
-use crate::figure::PreparedFigure;
+use crate::figure::{group_by_key, PreparedFigure};
 
 /// A cell under construction (see `Grid::build_with`).
 struct PendingCell {
@@ -140,42 +140,15 @@ pub(super) fn uniform_subs(w: i32) -> u32 {
     }
 }
 
-/// Stable grouping by key (`0..keys`): the start of each key's run (`keys + 1` entries) and the
-/// values in key order.
-fn group_by_key<T: Copy + Default>(
-    keys: usize,
-    items: impl Iterator<Item = (usize, T)> + Clone,
-) -> (Vec<u32>, Vec<T>) {
-    let mut starts = vec![0u32; keys + 1];
-    for (k, _) in items.clone() {
-        starts[k + 1] += 1;
-    }
-    for k in 0..keys {
-        starts[k + 1] += starts[k];
-    }
-    let mut out = vec![T::default(); starts[keys] as usize];
-    let mut next = starts.clone();
-    for (k, v) in items {
-        out[next[k] as usize] = v;
-        next[k] += 1;
-    }
-    (starts, out)
-}
-
 impl Grid {
     /// Builds the grid of a figure (whose pieces and line queries are ready). `None` when the
     /// figure has no area to grid or too many pieces for 16-bit ids.
     pub(crate) fn build(fig: &PreparedFigure) -> Option<Grid> {
-        Self::build_with(fig, CELLS_PER_PIECE, true)
+        Self::build_with(fig, CELLS_PER_PIECE)
     }
 
-    /// A grid with about `cells_per_piece` cells per piece; `samples`: with the certified
-    /// samples and sub-cell codes (else every cell is uncertified).
-    pub(super) fn build_with(
-        fig: &PreparedFigure,
-        cells_per_piece: usize,
-        samples: bool,
-    ) -> Option<Grid> {
+    /// A grid with about `cells_per_piece` cells per piece.
+    pub(super) fn build_with(fig: &PreparedFigure, cells_per_piece: usize) -> Option<Grid> {
         let layout = Layout::new(fig, cells_per_piece)?;
         let Layout {
             lo,
@@ -237,8 +210,7 @@ impl Grid {
                     sub_windings: [0; (SUB * SUB) as usize],
                     free_subs: 0,
                 };
-                let offsets = if samples { SAMPLE_OFFSETS.len() } else { 0 };
-                for i in 0..offsets {
+                for i in 0..SAMPLE_OFFSETS.len() {
                     let s = sample_point(lo, cell, ix, iy, i);
                     let far =
                         |k: usize| far_from_boxed(&fig.pieces[k], &shapes[k].ctrl, s, 16.0 * eta);
@@ -261,7 +233,7 @@ impl Grid {
                         break;
                     }
                 }
-                if samples && !cell_ids.is_empty() {
+                if !cell_ids.is_empty() {
                     for j in 0..SUB * SUB {
                         let (p_lo, p_hi, centre) = layout.sub_cell(ix, iy, j);
                         if cell_ids.iter().any(|&k| {
@@ -299,9 +271,7 @@ impl Grid {
             .iter()
             .enumerate()
             .map(|(k, p)| {
-                let sub = if !samples {
-                    0
-                } else if starts[k + 1] > starts[k] {
+                let sub = if starts[k + 1] > starts[k] {
                     (0..SUB * SUB)
                         .filter(|j| p.free_subs & (1 << j) != 0)
                         .fold(0, |sub, j| {

@@ -19,7 +19,7 @@ use super::PreparedFigure;
 use crate::stats::Sink;
 
 /// Relative tolerance (of the figure's size) within which a crossing is "near" a query point.
-const ETA_REL: f64 = 1e-6;
+pub(crate) const ETA_REL: f64 = 1e-6;
 /// Cells per piece aimed at (more cells: fewer pieces per cell, more memory): small cells make
 /// a start point's cell rarely hold a piece near it.
 const CELLS_PER_PIECE: usize = 32;
@@ -105,6 +105,19 @@ fn sub_winding(code: u32) -> i32 {
     (code == SUB_ONE) as i32 - (code == SUB_MINUS_ONE) as i32
 }
 
+/// What [`Grid::quick_winding`] knows of a point's winding number.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum QuickWinding {
+    /// Outside the grid (farther than `eta` from every piece), or in a sub-cell no piece comes
+    /// near: the winding number.
+    Known(i32),
+    /// In a sub-cell pieces pass through: [`Grid::finish_winding`] decides (the cell's `ix`,
+    /// `iy` and index).
+    Near((u32, u32, usize)),
+    /// A non-finite point.
+    NotFinite,
+}
+
 /// The grid (see the module docs).
 #[derive(Clone, Debug)]
 pub(crate) struct Grid {
@@ -174,29 +187,38 @@ impl Grid {
     /// The certified winding number at `p` (em), which must be the point at `g = line.g_a` of
     /// the query line `line` (through the ray's projected origin), or `None` when `p` is too
     /// near the outline (or its cell has no certified sample): then the caller uses the line
-    /// method. `eta_g` is the near-tolerance in units of `g` along `line`.
+    /// method.
     #[inline(always)]
     pub(crate) fn winding<S: Sink>(
         &self,
         fig: &PreparedFigure,
         p: Point,
         line: &Line,
-        eta_g: f64,
         sink: &mut S,
     ) -> Option<i32> {
-        match self.quick_winding(p) {
-            Ok(w) => Some(w),
-            Err(Some(cell)) => self.winding_near(fig, p, line, eta_g, cell, sink),
-            Err(None) => None,
+        self.finish_winding(fig, self.quick_winding(p), p, line, sink)
+    }
+
+    /// [`Grid::winding`] from its line-free first part, `quick` (of the same point `p`).
+    #[inline(always)]
+    pub(crate) fn finish_winding<S: Sink>(
+        &self,
+        fig: &PreparedFigure,
+        quick: QuickWinding,
+        p: Point,
+        line: &Line,
+        sink: &mut S,
+    ) -> Option<i32> {
+        match quick {
+            QuickWinding::Known(w) => Some(w),
+            QuickWinding::Near(cell) => self.winding_near(fig, p, line, cell, sink),
+            QuickWinding::NotFinite => None,
         }
     }
 
-    /// The part of [`Grid::winding`] that needs no query line: `Ok` with the winding number
-    /// outside the grid (farther than `eta` from every piece) or in a sub-cell no piece comes
-    /// near; `Err(Some(cell))` when [`Grid::winding_near`] must decide (the cell's indices);
-    /// `Err(None)` for a non-finite point.
+    /// The part of [`Grid::winding`] that needs no query line.
     #[inline(always)]
-    pub(crate) fn quick_winding(&self, p: Point) -> Result<i32, Option<(u32, u32, usize)>> {
+    pub(crate) fn quick_winding(&self, p: Point) -> QuickWinding {
         let eta = self.eta;
         // (Non-short-circuit: one branch.)
         if !((p.x >= self.lo.x - eta)
@@ -205,27 +227,32 @@ impl Grid {
             & (p.y <= self.hi.y + eta))
         {
             // Farther than eta from every piece (NaN lands here too).
-            return if p.is_finite() { Ok(0) } else { Err(None) };
+            return if p.is_finite() {
+                QuickWinding::Known(0)
+            } else {
+                QuickWinding::NotFinite
+            };
         }
         let (ix, iy, k, code) = self.sub_cell(p);
         if code != SUB_PIECES {
-            return Ok(sub_winding(code));
+            return QuickWinding::Known(sub_winding(code));
         }
-        Err(Some((ix, iy, k)))
+        QuickWinding::Near((ix, iy, k))
     }
 
     /// The rest of [`Grid::winding`] for a point in a sub-cell that pieces pass through (kept
-    /// out of line: the common cases above then cost no call).
+    /// out of line: the common cases above then cost no call). The near-tolerance along the
+    /// line, in units of `g`, is `1.5 eta` plus the rounding of `g_a`'s own size.
     #[inline(never)]
-    pub(crate) fn winding_near<S: Sink>(
+    fn winding_near<S: Sink>(
         &self,
         fig: &PreparedFigure,
         p: Point,
         line: &Line,
-        eta_g: f64,
         (ix, iy, k): (u32, u32, usize),
         sink: &mut S,
     ) -> Option<i32> {
+        let eta_g = 1.5 * self.eta + 1e-12 * line.g_a.abs();
         let eta = self.eta;
         let cell = self.cells[k];
         let cell_winding = cell.winding();
@@ -418,7 +445,7 @@ mod tests {
                     g_b: f64::INFINITY,
                     shrink: Shrink::Off,
                 };
-                if let Some(w) = grid.winding(&fig, p, &line, 1.5 * grid.eta, &mut ()) {
+                if let Some(w) = grid.winding(&fig, p, &line, &mut ()) {
                     certified += 1;
                     assert_eq!(
                         FillRule::EvenOdd.is_inside(w),

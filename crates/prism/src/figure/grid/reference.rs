@@ -10,7 +10,6 @@ use crate::PreparedFigure;
 pub(super) fn cells_pointwise(
     fig: &PreparedFigure,
     cells_per_piece: usize,
-    samples: bool,
 ) -> Option<(Vec<Cell>, Vec<u16>)> {
     let layout = Layout::new(fig, cells_per_piece)?;
     let mut cells = Vec::with_capacity(layout.nx * layout.ny + 1);
@@ -26,8 +25,7 @@ pub(super) fn cells_pointwise(
             }
             let mut winding = UNCERTIFIED;
             let mut which = 0u32;
-            let offsets = if samples { SAMPLE_OFFSETS.len() } else { 0 };
-            for i in 0..offsets {
+            for i in 0..SAMPLE_OFFSETS.len() {
                 let s = sample_point(layout.lo, layout.cell, ix, iy, i);
                 if fig
                     .pieces
@@ -40,7 +38,7 @@ pub(super) fn cells_pointwise(
                 }
             }
             let mut sub = 0u32;
-            if samples && ids.len() > start as usize {
+            if ids.len() > start as usize {
                 let cell_ids = &ids[start as usize..];
                 for j in 0..SUB * SUB {
                     let (p_lo, p_hi, centre) = layout.sub_cell(ix, iy, j);
@@ -51,7 +49,7 @@ pub(super) fn cells_pointwise(
                         sub |= sub_code(fig.winding_2d(centre)) << (2 * j);
                     }
                 }
-            } else if samples {
+            } else {
                 sub = uniform_subs(winding);
             }
             cells.push(Cell::new(start, which, winding, sub));
@@ -67,8 +65,8 @@ fn check_fonts(paths: &[std::path::PathBuf]) -> usize {
     use super::{Grid, CELLS_PER_PIECE};
     let mut checked = 0;
     crate::test_support::for_each_figure(paths, |path, name, fig| {
-        let fast = Grid::build_with(fig, CELLS_PER_PIECE, true).map(|g| (g.cells, g.ids));
-        let slow = cells_pointwise(fig, CELLS_PER_PIECE, true);
+        let fast = Grid::build_with(fig, CELLS_PER_PIECE).map(|g| (g.cells, g.ids));
+        let slow = cells_pointwise(fig, CELLS_PER_PIECE);
         assert!(
             fast == slow,
             "{}: glyph '{name}': the grids differ",
