@@ -157,6 +157,43 @@ fn shared_types_are_thread_safe_and_small() {
     assert!(std::mem::size_of::<prismtext_prism::PrismInstance>() <= 128);
 }
 
+/// The same crossings, up to rounding: entering and leaving alike, on the same parts (side
+/// parameters within 1e-6), at `t` within 1e-6 (relative above 1) once `b`'s are shifted by
+/// `t_shift`.
+fn assert_same_crossings(
+    a: &[prismtext_prism::Hit],
+    b: &[prismtext_prism::Hit],
+    t_shift: f64,
+    what: &str,
+) {
+    assert_eq!(a.len(), b.len(), "{what}: {a:?} vs {b:?}");
+    for (x, y) in a.iter().zip(b) {
+        assert_eq!(x.entering, y.entering, "{what}: {x:?} vs {y:?}");
+        match (x.part, y.part) {
+            (
+                HitPart::Side {
+                    contour: c0,
+                    element: e0,
+                    param: p0,
+                },
+                HitPart::Side {
+                    contour: c1,
+                    element: e1,
+                    param: p1,
+                },
+            ) => assert!(
+                c0 == c1 && e0 == e1 && (p0 - p1).abs() < 1e-6,
+                "{what}: {x:?} vs {y:?}"
+            ),
+            (p, q) => assert_eq!(p, q, "{what}"),
+        }
+        assert!(
+            ((y.t - t_shift) - x.t).abs() < 1e-6 * (1.0 + x.t.abs()),
+            "{what}: {x:?} vs {y:?}"
+        );
+    }
+}
+
 /// Rays from far away (beyond the line-space bins' reach, so the stretch comes from the runs)
 /// hit the ring where the same rays started nearby do, entering and leaving alike.
 #[test]
@@ -166,7 +203,7 @@ fn rays_from_far_away_agree_with_the_same_rays_from_nearby() {
     let mut rng = Rng(77);
     let (mut far_runs, mut near_bins) = (0, 0);
     for _ in 0..2000 {
-        let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+        let target = rng.point_in(&b);
         let dir = rng.unit();
         let near = Ray::new(target - dir * 3.0, dir);
         let far = Ray::new(target - dir * 3.0e6, dir);
@@ -177,34 +214,8 @@ fn rays_from_far_away_agree_with_the_same_rays_from_nearby() {
         inst.intersect_all_with_stats(&far, 0.0, f64::INFINITY, &mut h_far, &mut s_far);
         far_runs += s_far.stretches_by_runs;
         near_bins += s_near.stretches_by_bins;
-        assert_eq!(
-            h_near.len(),
-            h_far.len(),
-            "{near:?}: {h_near:?} vs {h_far:?}"
-        );
-        for (a, c) in h_near.iter().zip(&h_far) {
-            assert_eq!(a.entering, c.entering);
-            match (a.part, c.part) {
-                (
-                    HitPart::Side {
-                        contour: c0,
-                        element: e0,
-                        param: p0,
-                    },
-                    HitPart::Side {
-                        contour: c1,
-                        element: e1,
-                        param: p1,
-                    },
-                ) => assert!(
-                    c0 == c1 && e0 == e1 && (p0 - p1).abs() < 1e-6,
-                    "{a:?} vs {c:?}"
-                ),
-                (x, y) => assert_eq!(x, y, "{near:?}"),
-            }
-            // The far ray's t is 3e6 - 3 larger; its rounding is about 1e-9 there.
-            assert!(((c.t - (3.0e6 - 3.0)) - a.t).abs() < 1e-6, "{a:?} vs {c:?}");
-        }
+        // The far ray's t is 3e6 - 3 larger; its rounding is about 1e-9 there.
+        assert_same_crossings(&h_near, &h_far, 3.0e6 - 3.0, &format!("{near:?}"));
     }
     assert!(far_runs > 100 && near_bins > 100, "{far_runs} {near_bins}");
 }
@@ -269,24 +280,13 @@ fn outlines_at_extreme_em_scales_give_the_same_crossings() {
         let inst = instance(&ring_scaled(s, shift), FillRule::EvenOdd, placement);
         let mut rng = Rng(5);
         for _ in 0..500 {
-            let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+            let target = rng.point_in(&b);
             let dir = rng.unit();
             let ray = Ray::new(target - dir * 3.0, dir);
             let (mut h0, mut h1) = (Vec::new(), Vec::new());
             base.intersect_all(&ray, 0.0, f64::INFINITY, &mut h0);
             inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut h1);
-            assert_eq!(
-                h0.len(),
-                h1.len(),
-                "s = {s}, shift = {shift}: {h0:?} vs {h1:?}"
-            );
-            for (a, c) in h0.iter().zip(&h1) {
-                assert_eq!(a.entering, c.entering);
-                assert!(
-                    (a.t - c.t).abs() < 1e-6 * (1.0 + a.t.abs()),
-                    "s = {s}, shift = {shift}: {a:?} vs {c:?}"
-                );
-            }
+            assert_same_crossings(&h0, &h1, 0.0, &format!("s = {s}, shift = {shift}"));
         }
     }
 }

@@ -7,7 +7,7 @@ use std::sync::Arc;
 
 use common::*;
 use prismtext_ppf::FillRule;
-use prismtext_prism::{DVec3, Placement, PreparedFigure, PrismInstance, Ray};
+use prismtext_prism::{Placement, PreparedFigure, PrismInstance, Ray};
 
 fn scaled(s: f64) -> Placement {
     let p = oblique_placement();
@@ -35,7 +35,7 @@ fn crossings_do_not_depend_on_scale() {
                 continue;
             }
             for _ in 0..10 {
-                let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+                let target = rng.point_in(&b);
                 let dir = rng.unit();
                 let origin = target - dir * 3.0;
                 let mut base = Vec::new();

@@ -122,7 +122,7 @@ fn run_font(
     let mut decided = 0u64;
     for_each_instance(glyphs, fill, |glyph, inst, p, b| {
         for k in 0..rays_per_glyph {
-            let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+            let target = rng.point_in(&b);
             let mut dir = rng.unit();
             if k % 5 == 0 {
                 // Parallel to the caps.
@@ -199,7 +199,7 @@ fn from_the_walls(glyphs: &[Glyph], fill: FillRule, seed: u64) -> (u64, u64) {
     let (mut rays, mut stats) = (0u64, FastStats::default());
     for_each_instance(glyphs, fill, |glyph, inst, _, b| {
         for _ in 0..4 {
-            let target = b.min + (b.max - b.min) * DVec3::new(rng.f64(), rng.f64(), rng.f64());
+            let target = rng.point_in(&b);
             let u = rng.unit();
             let probe = Ray::new(target - u * 10.0, u);
             let mut hits = Vec::new();

@@ -140,6 +140,11 @@ impl Rng {
         a + (b - a) * self.f64()
     }
 
+    /// Uniform in a box.
+    pub fn point_in(&mut self, b: &prismtext_prism::Aabb) -> DVec3 {
+        b.min + (b.max - b.min) * DVec3::new(self.f64(), self.f64(), self.f64())
+    }
+
     /// Uniform unit vector.
     pub fn unit(&mut self) -> DVec3 {
         loop {
