@@ -12,7 +12,9 @@ macro_rules! outln {
 }
 
 mod commands;
+mod fonts;
 mod report;
+mod trace;
 
 /// Writes one line to stdout; exits with success when the reader has gone away.
 fn write_stdout_line(args: std::fmt::Arguments<'_>) {

@@ -7,8 +7,8 @@ use prismtext_render::material::Rgb;
 use prismtext_render::picture::Encoding;
 use prismtext_render::quick::{draw_label, label_width, sheet_world, SheetOptions};
 
-use super::render::{trace_and_save, CommonArgs};
-use super::text::load_font;
+use crate::fonts::load_font;
+use crate::trace::{trace_and_save, CommonArgs};
 
 /// Render every glyph of a font in a grid, each labelled with its name.
 #[derive(clap::Args, Debug)]

@@ -1,15 +1,14 @@
 //! `prismtext text "STRING" -o OUT.png`: a string as 3D text on a ground plane, no scene file.
 
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::process::ExitCode;
-use std::sync::Arc;
 
 use prismtext_render::material::Rgb;
 use prismtext_render::picture::{srgb_decode, Encoding};
 use prismtext_render::quick::{text_world, TextSceneOptions};
-use prismtext_render::text::{data_dirs, FontLibrary, LoadedFont, SearchPaths};
 
-use super::render::{trace_and_save, CommonArgs};
+use crate::fonts::load_font;
+use crate::trace::{trace_and_save, CommonArgs};
 
 /// Render a string as extruded 3D text standing on a ground plane, camera framed automatically.
 #[derive(clap::Args, Debug)]
@@ -88,51 +87,6 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         |_| (),
     )?;
     Ok(ExitCode::SUCCESS)
-}
-
-/// Loads `--font` (a path or a name in the project's fonts/), or the default font.
-pub(crate) fn load_font(name: Option<&str>) -> anyhow::Result<Arc<LoadedFont>> {
-    let mut lib = FontLibrary::new(SearchPaths::for_scene(None));
-    match name {
-        Some(n) if Path::new(n).is_file() => lib.font_at(Path::new(n)).map_err(anyhow::Error::msg),
-        Some(n) => lib.font(n).map_err(anyhow::Error::msg),
-        None => {
-            let path = default_font().ok_or_else(|| {
-                anyhow::anyhow!(
-                    "no default font: no .ppf in the project's fonts/ (looked in {}); pass --font",
-                    data_dirs()
-                        .iter()
-                        .map(|d| d.join("fonts").display().to_string())
-                        .collect::<Vec<_>>()
-                        .join(", ")
-                )
-            })?;
-            lib.font_at(&path).map_err(anyhow::Error::msg)
-        }
-    }
-}
-
-/// fonts/DejaVuSans.ppf of the first data directory that has it, else the first .ppf there.
-pub(crate) fn default_font() -> Option<PathBuf> {
-    for d in data_dirs() {
-        let dir = d.join("fonts");
-        let preferred = dir.join("DejaVuSans.ppf");
-        if preferred.is_file() {
-            return Some(preferred);
-        }
-        let mut all: Vec<PathBuf> = std::fs::read_dir(&dir)
-            .into_iter()
-            .flatten()
-            .flatten()
-            .map(|e| e.path())
-            .filter(|p| p.extension().is_some_and(|e| e == "ppf"))
-            .collect();
-        all.sort();
-        if let Some(p) = all.into_iter().next() {
-            return Some(p);
-        }
-    }
-    None
 }
 
 /// Parses `#rrggbb`, `r,g,b` (0..1, or 0..255 when any exceeds 1) or a colour name; the result
