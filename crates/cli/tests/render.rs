@@ -1,30 +1,13 @@
 //! `prismtext render`, `text` and `sheet` from the outside: pictures, exit codes, messages,
-//! determinism across thread counts, atomic output, and the comparison with RTrace's own
-//! pictures of its example scenes.
+//! determinism across thread counts, atomic output, every committed scene, and the comparison
+//! with RTrace's own pictures of its example scenes (in `../shared` when present).
 
-use std::path::{Path, PathBuf};
-use std::process::Command;
+mod util;
 
-fn bin() -> Command {
-    Command::new(env!("CARGO_BIN_EXE_prismtext"))
-}
+use std::path::Path;
 
-fn temp_dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("prismtext-render-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
-
-fn shared() -> Option<PathBuf> {
-    let d = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/rtrace");
-    if d.is_dir() {
-        Some(d)
-    } else {
-        println!("SKIPPED: {} not found", d.display());
-        None
-    }
-}
+use prismtext_testkit::{assert_checked, files_with_extension, repo_path, shared_path};
+use util::{s, Dir, Outcome};
 
 /// A small font written by the test: 'O' (a ring of cubics), 'L' (lines), 'T' and a space glyph
 /// without outline; with advances, so it is laid out with metrics.
@@ -68,9 +51,12 @@ advance 0.3
 unicode U+0020
 ";
 
-fn write_fixture(dir: &Path) {
-    std::fs::write(dir.join("test.ppf"), FONT).unwrap();
-    std::fs::write(dir.join("test.ppe"), "76/L\n79/O\n84/T\n").unwrap();
+/// A test folder with the font `test.ppf` and its encoding `test.ppe`.
+fn dir_with_font(name: &str) -> Dir {
+    let d = Dir::new(name);
+    d.create("test.ppf", FONT);
+    d.create("test.ppe", "76/L\n79/O\n84/T\n");
+    d
 }
 
 /// A scene using every light type, CSG with text, a transform, a glass sphere.
@@ -132,15 +118,13 @@ fn png_size(p: &Path) -> (u32, u32) {
 
 #[test]
 fn a_scene_with_every_light_type_renders_the_same_on_any_number_of_threads() {
-    let d = temp_dir("threads");
-    write_fixture(&d);
-    let sff = d.join("s.sff");
-    std::fs::write(&sff, scene("test.ppf", "LOT")).unwrap();
+    let d = dir_with_font("threads");
+    let sff = d.create("s.sff", scene("test.ppf", "LOT"));
     let mut outs = Vec::new();
     for t in ["1", "2", "3"] {
         let out = d.join(format!("t{t}.png"));
-        let r = bin()
-            .args(["render", sff.to_str().unwrap(), "-o", out.to_str().unwrap()])
+        d.command()
+            .args(["render", s(&sff), "-o", s(&out)])
             .args([
                 "--width",
                 "96",
@@ -151,14 +135,8 @@ fn a_scene_with_every_light_type_renders_the_same_on_any_number_of_threads() {
                 "--threads",
                 t,
             ])
-            .output()
-            .unwrap();
-        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
-        let err = String::from_utf8_lossy(&r.stderr);
-        assert!(
-            err.contains("rays") && err.contains("Mrays/s"),
-            "closing line: {err}"
-        );
+            .assert_ok()
+            .assert_stderr_has(&["rays", "Mrays/s"]);
         outs.push(std::fs::read(&out).unwrap());
     }
     assert!(
@@ -167,174 +145,112 @@ fn a_scene_with_every_light_type_renders_the_same_on_any_number_of_threads() {
     );
     assert_eq!(png_size(&d.join("t1.png")), (96, 72));
     // No temporary file is left beside the output.
-    let left: Vec<_> = std::fs::read_dir(&d)
-        .unwrap()
-        .flatten()
-        .filter(|e| e.file_name().to_string_lossy().contains(".tmp"))
-        .collect();
-    assert!(left.is_empty());
+    let names = d.file_names();
+    assert!(!names.iter().any(|n| n.contains(".tmp")), "{names:?}");
 }
 
 #[test]
 fn ppm_output_has_the_requested_size() {
-    let d = temp_dir("ppm");
-    write_fixture(&d);
-    let sff = d.join("s.sff");
-    std::fs::write(&sff, scene("test.ppf", "O")).unwrap();
+    let d = dir_with_font("ppm");
+    let sff = d.create("s.sff", scene("test.ppf", "O"));
     let out = d.join("o.ppm");
-    let r = bin()
-        .args(["render", sff.to_str().unwrap(), "-o", out.to_str().unwrap()])
+    let r = d
+        .command()
+        .args(["render", s(&sff), "-o", s(&out)])
         .args(["--width", "40", "--height", "30", "--aa", "0", "--quiet"])
-        .output()
-        .unwrap();
-    assert!(r.status.success());
-    assert!(r.stderr.is_empty(), "--quiet prints nothing");
+        .assert_ok();
+    assert!(r.stderr.is_empty(), "--quiet prints nothing\n{r}");
     let bytes = std::fs::read(&out).unwrap();
     assert!(bytes.starts_with(b"P6\n40 30\n255\n"));
     assert_eq!(bytes.len(), 13 + 40 * 30 * 3);
 }
 
+/// `prismtext render SCENE -o x.png` in `d`, at the default size.
+fn render_scene(d: &Dir, sff: &Path) -> Outcome {
+    d.command()
+        .args(["render", s(sff), "-o", s(&d.join("x.png"))])
+        .run()
+}
+
 #[test]
 fn a_missing_font_names_the_text_object_and_the_string() {
-    let d = temp_dir("nofont");
-    write_fixture(&d);
-    let sff = d.join("s.sff");
-    std::fs::write(&sff, scene("nosuch.ppf", "LOT")).unwrap();
-    let r = bin()
-        .args([
-            "render",
-            sff.to_str().unwrap(),
-            "-o",
-            d.join("x.png").to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(r.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&r.stderr);
+    let d = dir_with_font("nofont");
+    let sff = d.create("s.sff", scene("nosuch.ppf", "LOT"));
+    let r = render_scene(&d, &sff);
+    assert_eq!(r.code, Some(1), "{r}");
     // The AT command is on line 38 of the scene.
-    assert!(err.contains(&format!("{}:38:1", sff.display())), "{err}");
-    assert!(
-        err.contains("\"LOT\"") && err.contains("nosuch.ppf"),
-        "{err}"
-    );
+    r.assert_stderr_has(&[&format!("{}:38:1", sff.display()), "\"LOT\"", "nosuch.ppf"]);
     assert!(!d.join("x.png").exists());
 }
 
 #[test]
 fn a_missing_glyph_names_the_character_and_the_string() {
-    let d = temp_dir("noglyph");
-    write_fixture(&d);
-    let sff = d.join("s.sff");
-    std::fs::write(&sff, scene("test.ppf", "LOX")).unwrap();
-    let r = bin()
-        .args([
-            "render",
-            sff.to_str().unwrap(),
-            "-o",
-            d.join("x.png").to_str().unwrap(),
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(r.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&r.stderr);
-    assert!(
-        err.contains(":38:1") && err.contains("\"LOX\"") && err.contains("'X'"),
-        "{err}"
-    );
+    let d = dir_with_font("noglyph");
+    let sff = d.create("s.sff", scene("test.ppf", "LOX"));
+    let r = render_scene(&d, &sff);
+    assert_eq!(r.code, Some(1), "{r}");
+    r.assert_stderr_has(&[":38:1", "\"LOX\"", "'X'"]);
 }
 
 #[test]
 fn a_broken_outline_fails_when_used_and_names_its_place() {
     // Glyph O's first record has a value that starts like a number but is not one.
-    let d = temp_dir("badoutline");
-    write_fixture(&d);
+    let d = dir_with_font("badoutline");
     let at = FONT.find("/O\n").unwrap();
     let line = FONT[at..].lines().nth(3).unwrap();
     let bad = FONT[..at].to_string() + &FONT[at..].replacen(line, "l 0.1x 0.2", 1);
-    std::fs::write(d.join("test.ppf"), &bad).unwrap();
+    d.create("test.ppf", &bad);
     let expected_line = bad[..bad.find("0.1x").unwrap()].lines().count();
     let render = |text: &str| {
-        let sff = d.join("s.sff");
-        std::fs::write(&sff, scene("test.ppf", text)).unwrap();
-        bin()
-            .args([
-                "render",
-                sff.to_str().unwrap(),
-                "-o",
-                d.join("x.png").to_str().unwrap(),
-                "--width",
-                "40",
-                "--height",
-                "30",
-                "--quiet",
-            ])
-            .output()
-            .unwrap()
+        let sff = d.create("s.sff", scene("test.ppf", text));
+        d.command()
+            .args(["render", s(&sff), "-o", s(&d.join("x.png"))])
+            .args(["--width", "40", "--height", "30", "--quiet"])
+            .run()
     };
     // A string without O renders: an outline is read only when a glyph is used.
-    assert!(render("LT").status.success());
+    let r = render("LT");
+    assert_eq!(r.code, Some(0), "{r}");
     let r = render("LOT");
-    assert_eq!(r.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&r.stderr);
-    assert!(
-        err.contains(&format!("test.ppf:{expected_line}:3")) && err.contains("'0.1x'"),
-        "{err}"
-    );
+    assert_eq!(r.code, Some(1), "{r}");
+    r.assert_stderr_has(&[&format!("test.ppf:{expected_line}:3"), "'0.1x'"]);
 }
 
 #[test]
 fn an_unwritable_output_fails_with_exit_2_and_leaves_nothing() {
-    let d = temp_dir("unwritable");
-    write_fixture(&d);
-    let sff = d.join("s.sff");
-    std::fs::write(&sff, scene("test.ppf", "L")).unwrap();
+    let d = dir_with_font("unwritable");
+    let sff = d.create("s.sff", scene("test.ppf", "L"));
     let out = d.join("no/such/dir/x.png");
-    let r = bin()
-        .args(["render", sff.to_str().unwrap(), "-o", out.to_str().unwrap()])
+    d.command()
+        .args(["render", s(&sff), "-o", s(&out)])
         .args(["--width", "16", "--height", "16", "--aa", "0"])
-        .output()
-        .unwrap();
-    assert_eq!(r.status.code(), Some(2));
+        .assert_exit(2);
     assert!(!out.exists());
 }
 
 #[test]
 fn text_and_sheet_render_with_a_given_font() {
-    let d = temp_dir("text");
-    write_fixture(&d);
+    let d = dir_with_font("text");
     let font = d.join("test.ppf");
     let out = d.join("t.png");
-    let r = bin()
-        .args(["text", "LOT /O/", "-o", out.to_str().unwrap(), "--font"])
-        .arg(&font)
+    d.command()
+        .args(["text", "LOT /O/", "-o", s(&out), "--font", s(&font)])
         .args(["--width", "120", "--aa", "0", "--color", "#336699"])
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        .assert_ok();
     let (w, h) = png_size(&out);
     assert_eq!(w, 120);
     assert!(h > 20 && h < 120);
     let sheet = d.join("sheet.png");
-    let r = bin()
-        .args([
-            "sheet",
-            font.to_str().unwrap(),
-            "-o",
-            sheet.to_str().unwrap(),
-        ])
+    d.command()
+        .args(["sheet", s(&font), "-o", s(&sheet)])
         .args(["--cell", "32", "--aa", "0"])
-        .output()
-        .unwrap();
-    assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+        .assert_ok();
     // 4 glyphs: 3 columns (about square), 2 rows of 1.25 cells.
     assert_eq!(png_size(&sheet), (96, 80));
-    let r = bin()
-        .args(["text", "LOT", "-o", out.to_str().unwrap(), "--font"])
-        .arg(&font)
+    d.command()
+        .args(["text", "LOT", "-o", s(&out), "--font", s(&font)])
         .args(["--color", "nocolour"])
-        .output()
-        .unwrap();
-    assert_eq!(r.status.code(), Some(2));
+        .assert_exit(2);
 }
 
 /// Pixels whose colour is not the background (within 2 of its 8-bit value).
@@ -351,16 +267,20 @@ fn object_mask(p: &Path, bg: [f64; 3]) -> (Vec<bool>, image::RgbImage) {
 
 #[test]
 fn rtrace_example_scenes_match_the_original_pictures() {
-    let Some(sh) = shared() else { return };
-    let d = temp_dir("rtrace");
+    let what = "render::rtrace_example_scenes_match_the_original_pictures";
+    let Some(sh) = shared_path("rtrace", what) else {
+        return;
+    };
+    let d = Dir::new("rtrace");
+    let mut pixels = 0;
     for name in ["logo", "demo"] {
         let out = d.join(format!("{name}.png"));
-        let r = bin()
+        d.command()
             .arg("render")
             .arg(sh.join(format!("scenes/{name}.sff")))
             .args([
                 "-o",
-                out.to_str().unwrap(),
+                s(&out),
                 "--width",
                 "640",
                 "--height",
@@ -368,12 +288,11 @@ fn rtrace_example_scenes_match_the_original_pictures() {
                 "--aa",
                 "1",
             ])
-            .output()
-            .unwrap();
-        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
+            .assert_ok();
         let bg = [0.196, 0.6, 0.8];
         let (ours, oi) = object_mask(&out, bg);
         let (theirs, ti) = object_mask(&sh.join(format!("reference/{name}-640x480.png")), bg);
+        assert_eq!(ours.len(), theirs.len(), "{name}: picture sizes");
         let differ = ours.iter().zip(&theirs).filter(|(a, b)| a != b).count();
         let frac = differ as f64 / ours.len() as f64;
         let mean: f64 = oi
@@ -397,37 +316,32 @@ fn rtrace_example_scenes_match_the_original_pictures() {
         );
         // Textures are not implemented (demo), so only a loose bound on colour.
         assert!(mean < 20.0, "{name}: mean colour difference {mean}");
+        pixels += ours.len();
     }
+    assert_checked(pixels, 2 * 640 * 480, "pixels");
 }
 
 #[test]
-fn shipped_scenes_render() {
-    let root = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..");
-    let fonts = root.join("fonts");
-    for (scene, font) in [
-        ("example1", "DejaVuSans.ppf"),
-        ("example2", "Musica.ppf"),
-        ("showcase", "DejaVuSans.ppf"),
-        ("benchmark", "DejaVuSans.ppf"),
-    ] {
-        if !fonts.join(font).exists() {
-            println!("SKIPPED: {scene}: {} not found", fonts.join(font).display());
-            continue;
-        }
-        let d = temp_dir(scene);
+fn committed_scenes_render() {
+    let scenes = files_with_extension(&repo_path("scenes"), "sff");
+    assert_checked(scenes.len(), 4, "committed scenes");
+    let d = Dir::new("committed");
+    for sff in &scenes {
         let out = d.join("x.png");
-        let r = bin()
+        d.command()
             .arg("render")
-            .arg(root.join(format!("scenes/{scene}.sff")))
-            .args(["-o", out.to_str().unwrap(), "--width", "64", "--aa", "0"])
-            .output()
-            .unwrap();
+            .arg(sff)
+            .args(["-o", s(&out), "--width", "64", "--aa", "0"])
+            .assert_ok();
+        let img = image::open(&out).expect("a PNG").to_rgb8();
+        assert_eq!(img.width(), 64, "{}", sff.display());
+        // Something in the scene was hit: the picture is not one flat colour.
+        let first = img.get_pixel(0, 0);
         assert!(
-            r.status.success(),
-            "{scene}: {}",
-            String::from_utf8_lossy(&r.stderr)
+            img.pixels().any(|p| p != first),
+            "{}: a picture of one colour",
+            sff.display()
         );
-        assert_eq!(png_size(&out).0, 64);
     }
 }
 
@@ -435,32 +349,13 @@ fn shipped_scenes_render() {
 fn an_outline_out_of_range_fails_naming_the_font_and_glyph() {
     // A glyph 1e-40 em across: too small for the prism core's tolerances, an error (not a
     // silently wrong picture), and no output file.
-    let d = temp_dir("tinyglyph");
-    std::fs::write(
-        d.join("tiny.ppf"),
-        "/A\n1\n3\nl 0 0\nl 1e-40 0\nl 0 1e-40\n",
-    )
-    .unwrap();
+    let d = Dir::new("tinyglyph");
+    let font = d.create("tiny.ppf", "/A\n1\n3\nl 0 0\nl 1e-40 0\nl 0 1e-40\n");
     let out = d.join("x.png");
-    let r = bin()
-        .args([
-            "text",
-            "A",
-            "--font",
-            d.join("tiny.ppf").to_str().unwrap(),
-            "-o",
-            out.to_str().unwrap(),
-            "--width",
-            "40",
-            "--quiet",
-        ])
-        .output()
-        .unwrap();
-    assert_eq!(r.status.code(), Some(1));
-    let err = String::from_utf8_lossy(&r.stderr);
-    assert!(
-        err.contains("tiny.ppf: glyph 'A'") && err.contains("out of range"),
-        "{err}"
-    );
+    d.command()
+        .args(["text", "A", "--font", s(&font), "-o", s(&out)])
+        .args(["--width", "40", "--quiet"])
+        .assert_exit(1)
+        .assert_stderr_has(&["tiny.ppf: glyph 'A'", "out of range"]);
     assert!(!out.exists());
 }
