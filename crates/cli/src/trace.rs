@@ -1,5 +1,5 @@
 //! Tracing a world to an image file, shared by `render`, `text` and `sheet`: their common flags,
-//! the image-size rule, the progress bar, the atomic save and the closing statistics line.
+//! the progress bar, the atomic save and the closing statistics line.
 
 use std::io::IsTerminal;
 use std::path::Path;
@@ -9,15 +9,10 @@ use prismtext_render::picture::Encoding;
 use prismtext_render::sampler::AaOptions;
 use prismtext_render::{render, RenderOptions, RenderStats, World};
 
-/// Options shared by `render`, `text` and `sheet`.
+/// The tracing options `render`, `text` and `sheet` share (each has its own size flags: their
+/// defaults differ).
 #[derive(clap::Args, Debug, Clone)]
 pub struct CommonArgs {
-    /// Image width in pixels [default: 640, or from --height and the view's aspect].
-    #[arg(long)]
-    pub width: Option<u32>,
-    /// Image height in pixels [default: from the width and the view angles (square pixels)].
-    #[arg(long)]
-    pub height: Option<u32>,
     /// Anti-aliasing: 0 = one ray per pixel centre; N = adaptive supersampling of the pixel
     /// corners, splitting up to N times where they differ.
     #[arg(long, default_value_t = 2, value_name = "LEVEL")]
@@ -42,16 +37,6 @@ pub struct CommonArgs {
     /// No progress bar and no closing statistics line.
     #[arg(short, long)]
     pub quiet: bool,
-}
-
-/// Picks the image size: explicit sizes win; a missing one follows from the view's aspect.
-pub(crate) fn image_size(world: &World, c: &CommonArgs, default: Option<(u32, u32)>) -> (u32, u32) {
-    match (c.width, c.height) {
-        (Some(w), Some(h)) => (w, h),
-        (Some(w), None) => (w, world.camera.natural_height(w)),
-        (None, Some(h)) => (world.camera.natural_width(h), h),
-        (None, None) => default.unwrap_or_else(|| (640, world.camera.natural_height(640))),
-    }
 }
 
 /// Renders with a progress bar (stderr, only on a terminal and without --quiet), saves the

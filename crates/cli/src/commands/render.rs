@@ -6,8 +6,9 @@ use std::process::ExitCode;
 use prismtext_render::build::{build_world, BuildOptions};
 use prismtext_render::picture::Encoding;
 use prismtext_render::text::{FontLibrary, SearchPaths};
+use prismtext_render::World;
 
-use crate::trace::{image_size, trace_and_save, CommonArgs};
+use crate::trace::{trace_and_save, CommonArgs};
 
 /// Render an RTrace SFF scene to PNG or PPM (by the output's extension).
 #[derive(clap::Args, Debug)]
@@ -24,6 +25,12 @@ pub struct Args {
     /// Print scene statistics: primitives, glyph instances, shared figures, memory.
     #[arg(long)]
     pub stats: bool,
+    /// Image width in pixels [default: 640, or from --height and the view's aspect].
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// Image height in pixels [default: from the width and the view angles (square pixels)].
+    #[arg(long)]
+    pub height: Option<u32>,
     #[command(flatten)]
     pub common: CommonArgs,
 }
@@ -73,7 +80,17 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     } else {
         Encoding::Direct
     };
-    let size = image_size(&world, &args.common, None);
+    let size = image_size(&world, args.width, args.height);
     trace_and_save(&world, &args.common, size, enc, &args.output, |_| ())?;
     Ok(ExitCode::SUCCESS)
+}
+
+/// The image size: explicit sizes win; a missing one follows from the view's aspect.
+fn image_size(world: &World, width: Option<u32>, height: Option<u32>) -> (u32, u32) {
+    match (width, height) {
+        (Some(w), Some(h)) => (w, h),
+        (Some(w), None) => (w, world.camera.natural_height(w)),
+        (None, Some(h)) => (world.camera.natural_width(h), h),
+        (None, None) => (640, world.camera.natural_height(640)),
+    }
 }

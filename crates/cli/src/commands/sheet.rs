@@ -33,6 +33,12 @@ pub struct Args {
     /// Font for the labels [default: the project's default font, else the sheet's font].
     #[arg(long, value_name = "F.ppf")]
     pub label_font: Option<String>,
+    /// Not used: a sheet's size follows from --cell, --columns and the number of glyphs.
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// Not used: a sheet's size follows from --cell, --columns and the number of glyphs.
+    #[arg(long)]
+    pub height: Option<u32>,
     #[command(flatten)]
     pub common: CommonArgs,
 }

@@ -35,6 +35,12 @@ pub struct Args {
     /// No ground plane.
     #[arg(long)]
     pub no_ground: bool,
+    /// Image width in pixels [default: 1200, or from --height and the text's aspect].
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// Image height in pixels [default: from the width and the text's aspect].
+    #[arg(long)]
+    pub height: Option<u32>,
     #[command(flatten)]
     pub common: CommonArgs,
 }
@@ -72,7 +78,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             return Ok(ExitCode::from(1));
         }
     };
-    let size = match (args.common.width, args.common.height) {
+    let size = match (args.width, args.height) {
         (Some(w), Some(h)) => (w, h),
         (Some(w), None) => (w, ((w as f64 / scene.aspect).round() as u32).max(1)),
         (None, Some(h)) => (((h as f64 * scene.aspect).round() as u32).max(1), h),
