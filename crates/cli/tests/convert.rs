@@ -3,32 +3,36 @@
 
 mod util;
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 use prismtext_testkit::repo_path;
-use util::{s, Dir};
+use util::{s, Dir, TestCommand};
 
 /// A font committed in `crates/convert/tests/fonts` (a panic when the checkout lacks it).
 fn fixture(name: &str) -> PathBuf {
     repo_path(&format!("crates/convert/tests/fonts/{name}"))
 }
 
+/// `prismtext convert DejaVuSans-subset.ttf -o OUT`, run in `d`.
+fn convert_sans(d: &Dir, out: &Path) -> TestCommand {
+    let mut cmd = d.command();
+    cmd.args([
+        "convert",
+        s(&fixture("DejaVuSans-subset.ttf")),
+        "-o",
+        s(out),
+    ]);
+    cmd
+}
+
 #[test]
 fn converts_a_truetype_font() {
     let d = Dir::new("truetype");
     let out = d.join("sans.ppf");
-    d.command()
-        .args([
-            "convert",
-            s(&fixture("DejaVuSans-subset.ttf")),
-            "-o",
-            s(&out),
-        ])
-        .assert_ok()
-        .assert_stderr_has(&[
-            "wrote 252 of 252 glyphs",
-            "kerning pairs from the GPOS kern feature",
-        ]);
+    convert_sans(&d, &out).assert_ok().assert_stderr_has(&[
+        "wrote 252 of 252 glyphs",
+        "kerning pairs from the GPOS kern feature",
+    ]);
     let font = prismtext_ppf::read_ppf(&out).unwrap();
     assert_eq!(font.glyphs.len(), 252);
     assert_eq!(font.info.fill_rule, prismtext_ppf::FillRule::NonZero);
@@ -43,13 +47,7 @@ fn converts_a_truetype_font() {
 fn selection_and_rename_flags() {
     let d = Dir::new("selection");
     let out = d.join("sel.ppf");
-    d.command()
-        .args([
-            "convert",
-            s(&fixture("DejaVuSans-subset.ttf")),
-            "-o",
-            s(&out),
-        ])
+    convert_sans(&d, &out)
         .args(["--chars", "AB", "--unicodes", "U+0030-0031"])
         .args(["--glyphs", "Aacute,zzz", "--rename", "Aacute=Clave_sol"])
         .arg("--no-kerning")
@@ -112,14 +110,7 @@ fn encodings() {
     assert_eq!(enc.name_for(45), Some("minus"));
 
     let font = d.join("enc-sans.ppf");
-    d.command()
-        .args([
-            "convert",
-            s(&fixture("DejaVuSans-subset.ttf")),
-            "-o",
-            s(&font),
-        ])
-        .assert_ok();
+    convert_sans(&d, &font).assert_ok();
     let out = d.join("unicode.ppe");
     d.command()
         .args(["encoding", "unicode", "--font", s(&font), "-o", s(&out)])

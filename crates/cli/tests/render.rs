@@ -7,7 +7,7 @@ mod util;
 use std::path::Path;
 
 use prismtext_testkit::{assert_checked, files_with_extension, repo_path, shared_path};
-use util::{s, Dir, Outcome};
+use util::{s, Dir, TestCommand};
 
 /// A small font written by the test: 'O' (a ring of cubics), 'L' (lines), 'T' and a space glyph
 /// without outline; with advances, so it is laid out with metrics.
@@ -165,19 +165,18 @@ fn ppm_output_has_the_requested_size() {
     assert_eq!(bytes.len(), 13 + 40 * 30 * 3);
 }
 
-/// `prismtext render SCENE -o x.png` in `d`, at the default size.
-fn render_scene(d: &Dir, sff: &Path) -> Outcome {
-    d.command()
-        .args(["render", s(sff), "-o", s(&d.join("x.png"))])
-        .run()
+/// `prismtext render SCENE -o x.png`, run in `d`.
+fn render_scene(d: &Dir, sff: &Path) -> TestCommand {
+    let mut cmd = d.command();
+    cmd.args(["render", s(sff), "-o", s(&d.join("x.png"))]);
+    cmd
 }
 
 #[test]
 fn a_missing_font_names_the_text_object_and_the_string() {
     let d = dir_with_font("nofont");
     let sff = d.create("s.sff", scene("nosuch.ppf", "LOT"));
-    let r = render_scene(&d, &sff);
-    assert_eq!(r.code, Some(1), "{r}");
+    let r = render_scene(&d, &sff).assert_exit(1);
     // The AT command is on line 38 of the scene.
     r.assert_stderr_has(&[&format!("{}:38:1", sff.display()), "\"LOT\"", "nosuch.ppf"]);
     assert!(!d.join("x.png").exists());
@@ -187,8 +186,7 @@ fn a_missing_font_names_the_text_object_and_the_string() {
 fn a_missing_glyph_names_the_character_and_the_string() {
     let d = dir_with_font("noglyph");
     let sff = d.create("s.sff", scene("test.ppf", "LOX"));
-    let r = render_scene(&d, &sff);
-    assert_eq!(r.code, Some(1), "{r}");
+    let r = render_scene(&d, &sff).assert_exit(1);
     r.assert_stderr_has(&[":38:1", "\"LOX\"", "'X'"]);
 }
 
@@ -201,19 +199,15 @@ fn a_broken_outline_fails_when_used_and_names_its_place() {
     let bad = FONT[..at].to_string() + &FONT[at..].replacen(line, "l 0.1x 0.2", 1);
     d.create("test.ppf", &bad);
     let expected_line = bad[..bad.find("0.1x").unwrap()].lines().count();
-    let render = |text: &str| {
+    let render = |text: &str, code: i32| {
         let sff = d.create("s.sff", scene("test.ppf", text));
-        d.command()
-            .args(["render", s(&sff), "-o", s(&d.join("x.png"))])
+        render_scene(&d, &sff)
             .args(["--width", "40", "--height", "30", "--quiet"])
-            .run()
+            .assert_exit(code)
     };
     // A string without O renders: an outline is read only when a glyph is used.
-    let r = render("LT");
-    assert_eq!(r.code, Some(0), "{r}");
-    let r = render("LOT");
-    assert_eq!(r.code, Some(1), "{r}");
-    r.assert_stderr_has(&[&format!("test.ppf:{expected_line}:3"), "'0.1x'"]);
+    render("LT", 0);
+    render("LOT", 1).assert_stderr_has(&[&format!("test.ppf:{expected_line}:3"), "'0.1x'"]);
 }
 
 #[test]
