@@ -7,8 +7,8 @@ use prismtext_render::material::Rgb;
 use prismtext_render::picture::Encoding;
 use prismtext_render::quick::{draw_label, label_width, sheet_world, SheetOptions};
 
-use super::render::{trace_and_save, CommonArgs};
-use super::text::load_font;
+use crate::fonts::load_font;
+use crate::trace::{trace_and_save, CommonArgs};
 
 /// Render every glyph of a font in a grid, each labelled with its name.
 #[derive(clap::Args, Debug)]
@@ -33,6 +33,12 @@ pub struct Args {
     /// Font for the labels [default: the project's default font, else the sheet's font].
     #[arg(long, value_name = "F.ppf")]
     pub label_font: Option<String>,
+    /// Not used: a sheet's size follows from --cell, --columns and the number of glyphs.
+    #[arg(long)]
+    pub width: Option<u32>,
+    /// Not used: a sheet's size follows from --cell, --columns and the number of glyphs.
+    #[arg(long)]
+    pub height: Option<u32>,
     #[command(flatten)]
     pub common: CommonArgs,
 }
