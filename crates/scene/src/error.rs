@@ -17,7 +17,8 @@ pub enum Error {
         message: String,
     },
     /// A file could not be read: the scene itself (location line 0) or a data file it names.
-    #[error("{location}: cannot read {what} '{}': {source}", path.display())]
+    /// The message names the file; the cause (`source`) says why.
+    #[error("{location}: cannot read {what} '{}'", path.display())]
     Io {
         /// The record that names the file (line 0, column 0 for the scene file itself).
         location: Location,
@@ -25,7 +26,8 @@ pub enum Error {
         what: &'static str,
         /// The path that was tried last.
         path: PathBuf,
-        /// The underlying error.
+        /// The underlying error, with every place tried when there were several.
+        #[source]
         source: std::io::Error,
     },
 }
@@ -36,5 +38,17 @@ impl Error {
         match self {
             Error::Syntax { location, .. } | Error::Io { location, .. } => location,
         }
+    }
+
+    /// The message followed by its causes, each after ": " (what a report prints in full).
+    pub fn with_sources(&self) -> String {
+        let mut out = self.to_string();
+        let mut cause = std::error::Error::source(self);
+        while let Some(c) = cause {
+            out.push_str(": ");
+            out.push_str(&c.to_string());
+            cause = c.source();
+        }
+        out
     }
 }

@@ -14,9 +14,11 @@ pub mod error;
 mod files;
 pub mod model;
 mod parse;
+mod warning;
 
 pub use error::Error;
 pub use model::*;
+pub use warning::{Warning, WarningKind};
 
 use std::path::{Path, PathBuf};
 
@@ -50,7 +52,7 @@ pub fn read_scene(path: &Path) -> Result<(Scene, Vec<Warning>), Error> {
                     line: 1,
                     column: 1,
                 },
-                message: "this file is not UTF-8; it was read as Latin-1".into(),
+                kind: WarningKind::Latin1,
             },
         );
     }

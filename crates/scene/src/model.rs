@@ -689,22 +689,6 @@ pub fn texture_kind_name(code: u32) -> &'static str {
     NAMES.get(code as usize).copied().unwrap_or("UNKNOWN")
 }
 
-/// A non-fatal remark about the scene (something accepted that the original would not, or that
-/// looks like a mistake).
-#[derive(Clone, Debug, PartialEq, Eq)]
-pub struct Warning {
-    /// Where.
-    pub location: Location,
-    /// What, one line, no trailing period.
-    pub message: String,
-}
-
-impl fmt::Display for Warning {
-    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}: warning: {}", self.location, self.message)
-    }
-}
-
 impl Scene {
     /// Visits every object of the tree, depth first, parents before children.
     pub fn walk<'a>(&'a self, f: &mut impl FnMut(&'a Object)) {

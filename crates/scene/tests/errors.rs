@@ -3,6 +3,7 @@
 
 mod common;
 use common::*;
+use prismtext_scene::*;
 
 /// The base scene with line `n` (1-based) replaced.
 fn with_line(n: usize, line: &str) -> String {
@@ -141,10 +142,99 @@ fn polygon_index_out_of_range() {
 #[test]
 fn missing_data_file() {
     let s = scene_with_objects("5 1 1 0 0 0 1 1 1 no-such-file.pol\n\n");
-    let e = error_of(&s);
-    assert!(
-        e.starts_with("scene.sff:17:19: cannot read polygon data 'no-such-file.pol': "),
-        "{e}"
+    let e = parse(&s).unwrap_err();
+    // The message names the record and the file; the cause is the I/O error, as a source.
+    assert_eq!(
+        e.to_string(),
+        "scene.sff:17:19: cannot read polygon data 'no-such-file.pol'"
+    );
+    let Error::Io {
+        location,
+        what,
+        path,
+        source,
+    } = &e
+    else {
+        panic!("not an I/O error: {e:?}")
+    };
+    assert_eq!((location.line, location.column), (17, 19));
+    assert_eq!(*what, "polygon data");
+    assert_eq!(path.file_name().unwrap(), "no-such-file.pol");
+    assert_eq!(source.kind(), std::io::ErrorKind::NotFound);
+    let cause = std::error::Error::source(&e).expect("the I/O error is the source");
+    assert_eq!(cause.to_string(), source.to_string());
+    assert_eq!(
+        e.with_sources(),
+        format!("scene.sff:17:19: cannot read polygon data 'no-such-file.pol': {source}")
+    );
+}
+
+#[test]
+fn unreadable_scene_file_has_its_cause() {
+    let dir = std::env::temp_dir().join(format!("prismtext-scene-errors-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    // A directory is not a regular file: refused before reading.
+    let e = read_scene(&dir).unwrap_err();
+    assert_eq!(e.location().line, 0);
+    let cause = std::error::Error::source(&e).expect("a cause");
+    assert_eq!(cause.to_string(), "not a regular file");
+    assert!(e.with_sources().ends_with("': not a regular file"), "{e}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn syntax_errors_have_no_source() {
+    let e = parse(&with_line(2, "25 x 7")).unwrap_err();
+    assert!(std::error::Error::source(&e).is_none());
+    assert_eq!(e.with_sources(), e.to_string());
+    assert_eq!((e.location().line, e.location().column), (2, 4));
+}
+
+/// Warnings: each kind has its code and name, the message is its `Display`, and the location
+/// is the record's.
+#[test]
+fn warnings_carry_kind_code_and_location() {
+    // Line 17: a cone wider at the apex and with refraction 0.5; line 18: an all-zero transform;
+    // lines 19-21: a one-object list; line 22: a text object without AT.
+    let objects = "4 1 0.5 0 0 0 1 0 1 0 2\n65 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 0\n\
+                   67 0 0 1\n1 1 1 0 0 0 1\n67 1\n7 1 1 -\n\n\n";
+    let (_, warnings) = parse(&scene_with_objects(objects)).unwrap();
+    let got: Vec<(u32, &str, &str)> = warnings
+        .iter()
+        .map(|w| (w.location.line, w.kind.code(), w.kind.name()))
+        .collect();
+    assert_eq!(
+        got,
+        [
+            (17, "W0306", "refraction-below-one"),
+            (17, "W0307", "cone-apex-wider"),
+            (18, "W0308", "zero-transform"),
+            (21, "W0310", "short-list"),
+            (22, "W0311", "text-without-at"),
+        ]
+    );
+    assert_eq!(
+        warnings[0].kind,
+        WarningKind::RefractionBelowOne { index: 0.5 }
+    );
+    assert_eq!(
+        warnings[1].kind,
+        WarningKind::ConeApexWider {
+            apex_radius: 2.0,
+            base_radius: 1.0
+        }
+    );
+    assert_eq!(
+        warnings[3].kind,
+        WarningKind::ShortList {
+            opened_line: 19,
+            objects: 1
+        }
+    );
+    assert_eq!(
+        warnings[3].to_string(),
+        "scene.sff:21:1: warning: the list opened at line 19 holds 1 object (the original \
+         requires at least 2)"
     );
 }
 

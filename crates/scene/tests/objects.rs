@@ -72,7 +72,7 @@ fn repeated_transforms_compose_later_after_earlier() {
         1,
         "the all-zero matrix is ignored with a warning"
     );
-    assert!(warnings[0].message.contains("all-zero"));
+    assert_eq!(warnings[0].kind, WarningKind::ZeroTransform);
 }
 
 #[test]
@@ -180,7 +180,10 @@ fn header_that_looks_like_data_is_skipped_with_a_warning() {
     assert_eq!(warnings.len(), 1);
     assert_eq!(warnings[0].location.line, 12);
     assert!(
-        warnings[0].message.contains("Surfaces header"),
+        matches!(
+            &warnings[0].kind,
+            WarningKind::HeaderLooksLikeData { section: "Surfaces", line } if line.starts_with("1 0.9")
+        ),
         "{}",
         warnings[0]
     );
@@ -244,7 +247,7 @@ fn data_files_next_to_the_scene_and_latin1() {
     std::fs::write(&scene_path, &bytes).unwrap();
     let (scene, warnings) = read_scene(&scene_path).unwrap();
     assert_eq!(warnings.len(), 1);
-    assert!(warnings[0].message.contains("Latin-1"));
+    assert_eq!(warnings[0].kind, WarningKind::Latin1);
     let ObjectKind::Polygons(p) = &scene.objects[0].kind else {
         panic!()
     };

@@ -12,6 +12,7 @@ use crate::cursor::{Cursor, Res};
 use crate::error::Error;
 use crate::files;
 use crate::model::*;
+use crate::warning::WarningKind;
 
 /// Runs `f` on the data named `name`: the scene cursor itself for `-`, else a cursor over the
 /// file (looked up next to the scene, then in the working directory).
@@ -31,7 +32,7 @@ pub(crate) fn with_data<T>(
     let file: std::sync::Arc<Path> = path.as_path().into();
     let mut dc = Cursor::new(&text, file);
     if latin1 {
-        p.warn(dc.loc(), "this file is not UTF-8; it was read as Latin-1");
+        p.warn(dc.loc(), WarningKind::Latin1);
     }
     // Leading comment lines (the original would refuse them; harmless to accept).
     while dc.peek() == Some('#') {
@@ -80,7 +81,7 @@ fn check_indices(
     p: &mut Parser,
     records: &[IndexRecord],
     vertices: usize,
-    what: &str,
+    what: &'static str,
     vertices_at: &Location,
 ) -> Res<()> {
     let mut max = 0usize;
@@ -101,11 +102,11 @@ fn check_indices(
     if vertices > max {
         p.warn(
             vertices_at.clone(),
-            format!(
-                "{} vertices given but the {what}s use only the first {max} (the original \
-                 refuses extra vertices)",
-                vertices
-            ),
+            WarningKind::UnusedVertices {
+                record: what,
+                given: vertices,
+                used: max,
+            },
         );
     }
     Ok(())

@@ -9,6 +9,7 @@
 use crate::cursor::Res;
 use crate::error::Error;
 use crate::model::{CsgOp, Location, Object, ObjectKind, Texture, Transform};
+use crate::warning::WarningKind;
 
 /// Deepest nesting of CSG nodes and lists.
 pub(crate) const MAX_DEPTH: usize = 256;
@@ -92,7 +93,7 @@ impl Arena {
 
     /// Handles `66 1`, `66 2` and `67 1`, with the original's checks; returns a warning for a
     /// list of fewer than two objects (the original refuses it; we accept it).
-    pub fn close(&mut self, how: Close, at: &Location) -> Res<Option<String>> {
+    pub fn close(&mut self, how: Close, at: &Location) -> Res<Option<WarningKind>> {
         let err = |message: String| Error::Syntax {
             location: at.clone(),
             message,
@@ -164,12 +165,9 @@ impl Arena {
             }
             Close::ListEnd => {
                 self.open.pop();
-                Ok((n < 2).then(|| {
-                    format!(
-                        "the list opened at line {opened_line} holds {n} object{} (the original \
-                         requires at least 2)",
-                        if n == 1 { "" } else { "s" }
-                    )
+                Ok((n < 2).then_some(WarningKind::ShortList {
+                    opened_line,
+                    objects: n,
                 }))
             }
         }

@@ -13,6 +13,7 @@ use std::sync::Arc;
 use crate::cursor::{Cursor, Res};
 use crate::error::Error;
 use crate::model::*;
+use crate::warning::{Warning, WarningKind};
 
 pub(crate) use text::TextState;
 
@@ -35,25 +36,21 @@ pub(crate) struct Parser {
 
 impl Parser {
     /// Records a warning.
-    pub fn warn(&mut self, location: Location, message: impl Into<String>) {
-        self.warnings.push(Warning {
-            location,
-            message: message.into(),
-        });
+    pub fn warn(&mut self, location: Location, kind: WarningKind) {
+        self.warnings.push(Warning { location, kind });
     }
 
     /// Ends a scene record: warns when it ran over more than one line (usually a missing number
     /// that made the reader take the next line's first number), then skips the rest of the line.
     pub fn end_record(&mut self, cur: &mut Cursor<'_>, start: &Location, what: &str) {
         if cur.line() > start.line {
-            let line = cur.line();
             self.warn(
                 start.clone(),
-                format!(
-                    "the {what} record continues on line {line}; a number may be missing on \
-                     line {}",
-                    start.line
-                ),
+                WarningKind::RecordContinues {
+                    record: what.to_string(),
+                    start_line: start.line,
+                    end_line: cur.line(),
+                },
             );
         }
         cur.advance();
@@ -135,7 +132,7 @@ pub(crate) fn parse(text: &str, path: Option<&Path>) -> Res<(Scene, Vec<Warning>
     p.groups.check_closed()?;
     if p.groups.is_empty() {
         let at = cur.loc();
-        p.warn(at, "the scene has no objects");
+        p.warn(at, WarningKind::NoObjects);
     }
 
     // What follows the objects is ignored, except a Textures section (read by the original in
@@ -174,7 +171,7 @@ pub(crate) fn parse(text: &str, path: Option<&Path>) -> Res<(Scene, Vec<Warning>
 }
 
 /// Skips a section header line (its words are not checked), warning when it looks like data.
-fn header(p: &mut Parser, cur: &mut Cursor<'_>, name: &str) {
+fn header(p: &mut Parser, cur: &mut Cursor<'_>, name: &'static str) {
     let line = cur.rest_of_line();
     let first = line.trim_start();
     if first.starts_with(|c: char| c.is_ascii_digit() || c == '-' || c == '.' || c == '+') {
@@ -182,10 +179,10 @@ fn header(p: &mut Parser, cur: &mut Cursor<'_>, name: &str) {
         let shown: String = line.chars().take(40).collect();
         p.warn(
             at,
-            format!(
-                "this line is skipped as the {name} header line, but it looks like data: \
-                 '{shown}'"
-            ),
+            WarningKind::HeaderLooksLikeData {
+                section: name,
+                line: shown,
+            },
         );
     }
     cur.advance();
@@ -238,7 +235,10 @@ fn read_view(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<View> {
         if !(0.5..=89.5).contains(a) {
             p.warn(
                 at,
-                format!("the {what} view angle {a} is outside 0.5..89.5 (the original refuses it)"),
+                WarningKind::ViewAngleRange {
+                    which: what,
+                    angle: *a,
+                },
             );
         }
     }

@@ -5,6 +5,7 @@ use super::{data, positive, text, texture, Parser};
 use crate::cursor::{Cursor, Res};
 use crate::error::Error;
 use crate::model::*;
+use crate::warning::WarningKind;
 
 /// Reads one record of the Objects list.
 pub(crate) fn read_object(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<()> {
@@ -55,10 +56,7 @@ fn surface_and_refraction(
         });
     }
     if refraction < 1.0 {
-        p.warn(
-            r_loc,
-            format!("refraction index {refraction} is below 1 (the original refuses it)"),
-        );
+        p.warn(r_loc, WarningKind::RefractionBelowOne { index: refraction });
     }
     Ok((surface, refraction))
 }
@@ -152,10 +150,10 @@ fn cone(p: &mut Parser, cur: &mut Cursor<'_>, location: &Location) -> Res<Object
     if apex_radius > base_radius {
         p.warn(
             location.clone(),
-            format!(
-                "the cone apex radius {apex_radius} is larger than its base radius \
-                 {base_radius} (accepted; the original refuses it: the base comes first)"
-            ),
+            WarningKind::ConeApexWider {
+                apex_radius,
+                base_radius,
+            },
         );
     }
     Ok(ObjectKind::ConeCylinder {
@@ -197,10 +195,7 @@ fn transform(p: &mut Parser, cur: &mut Cursor<'_>, location: Location) -> Res<()
     p.end_record(cur, &location, "transform");
     let node = p.groups.resolve(id, true, "the transform", &id_loc)?;
     match t {
-        None => p.warn(
-            location,
-            "all-zero transform matrix: ignored, as the original does",
-        ),
+        None => p.warn(location, WarningKind::ZeroTransform),
         Some(t) => {
             let r = &t.rows;
             let det = glam::DMat3::from_cols_array_2d(&[
@@ -210,10 +205,7 @@ fn transform(p: &mut Parser, cur: &mut Cursor<'_>, location: Location) -> Res<()
             ])
             .determinant();
             if det.abs() < 1e-12 || !det.is_finite() {
-                p.warn(
-                    location.clone(),
-                    "the transform's 3x3 part is singular (the object collapses)",
-                );
+                p.warn(location.clone(), WarningKind::SingularTransform);
             }
             p.groups.transform(node, t);
         }

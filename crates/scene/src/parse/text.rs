@@ -10,6 +10,7 @@ use super::Parser;
 use crate::cursor::{Cursor, Res};
 use crate::error::Error;
 use crate::model::*;
+use crate::warning::WarningKind;
 
 /// Text settings in force (they persist across text objects).
 #[derive(Default)]
@@ -39,10 +40,7 @@ pub(crate) fn text_object(
         p.text_block_end = ended_at_line;
     }
     if runs.is_empty() {
-        p.warn(
-            at.clone(),
-            "this text object has no AT command: it draws nothing",
-        );
+        p.warn(at.clone(), WarningKind::TextWithoutAt);
     }
     Ok(ObjectKind::Text(runs))
 }
@@ -147,7 +145,7 @@ fn scale(p: &mut Parser, cur: &mut Cursor<'_>, at: &Location) -> Res<DVec3> {
         });
     }
     if s.z == 0.0 {
-        p.warn(at.clone(), "SCALE depth is 0: the text is flat");
+        p.warn(at.clone(), WarningKind::FlatText);
     }
     Ok(s)
 }
@@ -188,7 +186,7 @@ fn at_command(p: &mut Parser, cur: &mut Cursor<'_>, at: Location) -> Res<TextRun
     cur.bump();
     let (string, items) = string_items(cur, &string_at)?;
     if items.is_empty() {
-        p.warn(at.clone(), "empty AT string");
+        p.warn(at.clone(), WarningKind::EmptyString);
     }
     let s = &p.text;
     // Invariant: all settings are Some, checked above.

@@ -8,6 +8,7 @@ use crate::cursor::{Cursor, Res};
 use crate::error::Error;
 use crate::files;
 use crate::model::*;
+use crate::warning::WarningKind;
 
 /// Reads one texture record (the `64` already consumed for inline ones) and attaches it.
 pub(crate) fn read_texture(
@@ -215,7 +216,12 @@ fn color_map(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Option<ColorMap>> {
     }
     let colors = match files::open_named(&name, p.base_dir.as_deref(), "colour map", &at) {
         Err(e) => {
-            p.warn(at, format!("{e}; the texture keeps its default colours"));
+            p.warn(
+                at,
+                WarningKind::ColourMapUnreadable {
+                    reason: e.with_sources(),
+                },
+            );
             None
         }
         Ok((path, text, _)) => {
@@ -236,7 +242,9 @@ fn color_map(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Option<ColorMap>> {
                 Some(e) => {
                     p.warn(
                         at,
-                        format!("colour map not used: {e} (a map has 256 lines 'r g b')"),
+                        WarningKind::ColourMapInvalid {
+                            reason: e.with_sources(),
+                        },
                     );
                     None
                 }
