@@ -1,6 +1,16 @@
-//! The one error type of this crate.
+//! The error type of this crate, and the warnings of the scene conversion.
+//!
+//! Errors about a scene record carry its [`Location`]; a failure with a cause (an I/O error, a
+//! font that cannot be read, a glyph that cannot be placed) keeps it as the error's `source`,
+//! which the message does not repeat: print the chain (`anyhow`'s `{:#}`) for the whole story.
 
+use std::fmt;
 use std::path::PathBuf;
+
+use prismtext_scene::Location;
+
+use crate::quick::ItemError;
+use crate::text::TextError;
 
 /// What can go wrong while building a scene or rendering it.
 #[derive(Debug, thiserror::Error)]
@@ -15,44 +25,205 @@ pub enum RenderError {
         height: u32,
     },
     /// The thread pool could not be created.
-    #[error("cannot start worker threads: {0}")]
-    Threads(String),
+    #[error("cannot start worker threads")]
+    Threads(#[source] rayon::ThreadPoolBuildError),
     /// Writing the picture failed.
-    #[error("cannot write {path}: {message}")]
+    #[error("cannot write {}", path.display())]
     Write {
         /// The output file.
         path: PathBuf,
         /// Why.
-        message: String,
+        #[source]
+        source: std::io::Error,
+    },
+    /// Encoding the picture as PNG failed.
+    #[error("cannot write {}", path.display())]
+    Encode {
+        /// The output file.
+        path: PathBuf,
+        /// Why.
+        #[source]
+        source: image::ImageError,
     },
     /// The output file name has an extension we cannot write.
-    #[error("{path}: unknown image format (use .png or .ppm)")]
+    #[error("{}: unknown image format (use .png or .ppm)", path.display())]
     Format {
         /// The output file.
         path: PathBuf,
     },
-    /// The scene's view is degenerate (null gaze, gaze parallel to up, bad angles).
-    #[error("{location}bad view: {message}")]
+    /// The view is degenerate (null gaze, gaze parallel to up, bad angles).
+    #[error("{}bad view: {reason}", file_prefix(file))]
     View {
-        /// "file:line:col: " or empty.
-        location: String,
+        /// The scene file, when the view comes from one.
+        file: Option<PathBuf>,
         /// What is wrong.
-        message: String,
-    },
-    /// A font or encoding file could not be found or read.
-    #[error("{location}{message}")]
-    Font {
-        /// "file:line:col: " of the text object, or empty.
-        location: String,
-        /// What is wrong (names the file, glyph and string).
-        message: String,
+        reason: &'static str,
     },
     /// Some object of the scene is unusable.
-    #[error("{location}{message}")]
+    #[error("{location}: {kind}")]
     Object {
-        /// "file:line:col: " of the object, or empty.
-        location: String,
+        /// The object's record.
+        location: Location,
         /// What is wrong.
-        message: String,
+        kind: ObjectError,
     },
+    /// A text object of the scene cannot be drawn: its font, its encoding or one of its glyphs.
+    #[error("{location}: text \"{string}\"")]
+    SceneText {
+        /// The `AT` command.
+        location: Location,
+        /// The string.
+        string: String,
+        /// What failed.
+        #[source]
+        source: TextError,
+    },
+    /// The string of a generated text scene cannot be drawn.
+    #[error("text \"{string}\"")]
+    Text {
+        /// The string.
+        string: String,
+        /// What failed.
+        #[source]
+        source: TextError,
+    },
+    /// The string of a generated text scene has a malformed `/name/`.
+    #[error("text \"{string}\"")]
+    TextItems {
+        /// The string.
+        string: String,
+        /// What is malformed.
+        #[source]
+        source: ItemError,
+    },
+    /// The string of a generated text scene holds only spaces or empty glyphs.
+    #[error("text \"{string}\": nothing to draw (only spaces or empty glyphs)")]
+    NothingToDraw {
+        /// The string.
+        string: String,
+    },
+    /// A glyph sheet's range holds no glyph.
+    #[error("{}: no glyphs to show", font.display())]
+    NoGlyphs {
+        /// The font file.
+        font: PathBuf,
+    },
+    /// A font, or a glyph of it, cannot be used (the message names the file and glyph).
+    #[error(transparent)]
+    Font(#[from] TextError),
+}
+
+fn file_prefix(file: &Option<PathBuf>) -> String {
+    file.as_ref()
+        .map(|p| format!("{}: ", p.display()))
+        .unwrap_or_default()
+}
+
+/// Why an object of the scene cannot be converted.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ObjectError {
+    /// The object names a surface the scene does not define.
+    #[error("surface {surface} does not exist (the scene defines {defined})")]
+    MissingSurface {
+        /// The 1-based surface id.
+        surface: u32,
+        /// Surfaces the scene defines.
+        defined: usize,
+    },
+    /// The object's own transform is singular or projective.
+    #[error("the transform is singular or projective (its last row must be 0 0 0 w, w != 0)")]
+    BadTransform,
+    /// The object's transform composed with its parents' is singular.
+    #[error("the composed transform is singular")]
+    SingularComposedTransform,
+    /// A sphere radius that is not positive.
+    #[error("sphere radius must be positive, got {radius}")]
+    SphereRadius {
+        /// The radius.
+        radius: f64,
+    },
+    /// A box with a size that is not positive.
+    #[error("box sizes must be positive")]
+    BoxSize,
+    /// A cone whose base and apex coincide or whose radii are both 0.
+    #[error("degenerate cone: base and apex coincide or both radii are 0")]
+    DegenerateCone,
+}
+
+/// A remark of the scene conversion about something it leaves out.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BuildWarning {
+    /// The record concerned.
+    pub location: Location,
+    /// What.
+    pub kind: BuildWarningKind,
+}
+
+impl fmt::Display for BuildWarning {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: warning: {}", self.location, self.kind)
+    }
+}
+
+/// What a [`BuildWarning`] is about. Codes `W04xx` follow the scene reader's `W03xx`;
+/// `Display` gives the message.
+#[derive(Clone, Debug, PartialEq)]
+#[non_exhaustive]
+pub enum BuildWarningKind {
+    /// A texture type this renderer does not apply (said once per type).
+    TextureNotImplemented {
+        /// The type's name, e.g. `MARBLE`.
+        name: &'static str,
+        /// The type's code.
+        code: u32,
+    },
+    /// Polygons of an object that have no area, left out.
+    DegeneratePolygons {
+        /// How many.
+        count: usize,
+    },
+    /// Triangles of an object that have no area, left out.
+    DegenerateTriangles {
+        /// How many.
+        count: usize,
+    },
+}
+
+impl fmt::Display for BuildWarningKind {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            BuildWarningKind::TextureNotImplemented { name, code } => write!(
+                f,
+                "texture {name} (type {code}) is not implemented; its objects keep their plain \
+                 surface"
+            ),
+            BuildWarningKind::DegeneratePolygons { count } => {
+                write!(f, "{count} degenerate polygon(s) skipped")
+            }
+            BuildWarningKind::DegenerateTriangles { count } => {
+                write!(f, "{count} degenerate triangle(s) skipped")
+            }
+        }
+    }
+}
+
+impl BuildWarningKind {
+    /// Stable code, e.g. `W0401`.
+    pub fn code(&self) -> &'static str {
+        match self {
+            BuildWarningKind::TextureNotImplemented { .. } => "W0401",
+            BuildWarningKind::DegeneratePolygons { .. } => "W0402",
+            BuildWarningKind::DegenerateTriangles { .. } => "W0403",
+        }
+    }
+
+    /// Kebab-case name of the code, e.g. `texture-not-implemented`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            BuildWarningKind::TextureNotImplemented { .. } => "texture-not-implemented",
+            BuildWarningKind::DegeneratePolygons { .. } => "degenerate-polygons",
+            BuildWarningKind::DegenerateTriangles { .. } => "degenerate-triangles",
+        }
+    }
 }

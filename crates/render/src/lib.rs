@@ -26,7 +26,7 @@ pub mod text;
 mod world;
 
 pub use camera::Camera;
-pub use error::RenderError;
+pub use error::{BuildWarning, BuildWarningKind, ObjectError, RenderError};
 pub use picture::Picture;
 pub use render::{process_cpu_time, render, RenderOptions, RenderStats};
 pub use world::World;

@@ -135,7 +135,7 @@ impl Picture {
     }
 
     /// Encodes as PNG.
-    pub fn to_png(&self) -> Result<Vec<u8>, String> {
+    pub fn to_png(&self) -> Result<Vec<u8>, ::image::ImageError> {
         let mut buf = Vec::new();
         // Fast deflate with the Paeth filter on every row: on the 1920x1080 benchmark picture
         // 7.6 ms and 1.08 MB, against 20.7 ms and 1.07 MB for the default per-row adaptive
@@ -151,8 +151,7 @@ impl Picture {
             self.width,
             self.height,
             ::image::ExtendedColorType::Rgb8,
-        )
-        .map_err(|e| e.to_string())?;
+        )?;
         Ok(buf)
     }
 
@@ -171,9 +170,9 @@ impl Picture {
             .map(|e| e.to_string_lossy().to_ascii_lowercase())
             .unwrap_or_default();
         let bytes = match ext.as_str() {
-            "png" => self.to_png().map_err(|message| RenderError::Write {
+            "png" => self.to_png().map_err(|source| RenderError::Encode {
                 path: path.to_path_buf(),
-                message,
+                source,
             })?,
             "ppm" => self.to_ppm(),
             _ => {
@@ -184,7 +183,10 @@ impl Picture {
         };
         prismtext_ppf::save_atomic(path, &bytes).map_err(|e| RenderError::Write {
             path: path.to_path_buf(),
-            message: e.to_string(),
+            source: match e {
+                prismtext_ppf::Error::Io { source, .. } => source,
+                other => std::io::Error::other(other.to_string()),
+            },
         })
     }
 }

@@ -82,7 +82,7 @@ pub fn render(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.threads)
         .build()
-        .map_err(|e| RenderError::Threads(e.to_string()))?;
+        .map_err(RenderError::Threads)?;
     let threads = pool.current_num_threads();
     let integrator = Integrator::new(world, opts.trace);
     let sampler = TileSampler {

@@ -55,7 +55,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let font = match load_font(args.font.as_deref()) {
         Ok(f) => f,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {e:#}");
             return Ok(ExitCode::from(2));
         }
     };
@@ -69,7 +69,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let scene = match text_world(&font, &args.text, &opts) {
         Ok(s) => s,
         Err(e) => {
-            eprintln!("error: {e}");
+            eprintln!("error: {:#}", anyhow::Error::from(e));
             return Ok(ExitCode::from(1));
         }
     };
@@ -94,8 +94,8 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
 pub(crate) fn load_font(name: Option<&str>) -> anyhow::Result<Arc<LoadedFont>> {
     let mut lib = FontLibrary::new(SearchPaths::for_scene(None));
     match name {
-        Some(n) if Path::new(n).is_file() => lib.font_at(Path::new(n)).map_err(anyhow::Error::msg),
-        Some(n) => lib.font(n).map_err(anyhow::Error::msg),
+        Some(n) if Path::new(n).is_file() => lib.font_at(Path::new(n)).map_err(anyhow::Error::from),
+        Some(n) => lib.font(n).map_err(anyhow::Error::from),
         None => {
             let path = default_font().ok_or_else(|| {
                 anyhow::anyhow!(
@@ -107,7 +107,7 @@ pub(crate) fn load_font(name: Option<&str>) -> anyhow::Result<Arc<LoadedFont>> {
                         .join(", ")
                 )
             })?;
-            lib.font_at(&path).map_err(anyhow::Error::msg)
+            lib.font_at(&path).map_err(anyhow::Error::from)
         }
     }
 }

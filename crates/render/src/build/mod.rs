@@ -10,6 +10,7 @@ use prismtext_scene as sff;
 
 use crate::accel::Bvh;
 use crate::camera::Camera;
+use crate::error::BuildWarning;
 use crate::light::{Light, LightKind};
 use crate::material::{Material, Rgb, Surface};
 use crate::picture::srgb_decode;
@@ -40,8 +41,8 @@ impl Default for BuildOptions {
 /// What the conversion found worth saying, and counts for statistics.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct BuildReport {
-    /// Warnings, one line each ("file:line:col: what").
-    pub warnings: Vec<String>,
+    /// Warnings, in scene order.
+    pub warnings: Vec<BuildWarning>,
     /// Glyph prisms placed.
     pub glyph_instances: usize,
     /// Distinct glyph figures prepared (shared by the instances).
@@ -70,12 +71,8 @@ pub fn build_world(
     let v = &scene.view;
     let camera = Camera::new(v.eye, v.look, v.up, v.half_angle_x_deg, v.half_angle_y_deg).ok_or_else(|| {
         RenderError::View {
-            location: scene
-                .path
-                .as_ref()
-                .map(|p| format!("{}: ", p.display()))
-                .unwrap_or_default(),
-            message: "eye equals look point, up is parallel to the gaze, or a view angle is outside (0, 90) degrees".into(),
+            file: scene.path.clone(),
+            reason: "eye equals look point, up is parallel to the gaze, or a view angle is outside (0, 90) degrees",
         }
     })?;
     let lights = scene

@@ -3,18 +3,19 @@
 //! patches and glyphs absorb them into their own coordinates; spheres, boxes and cones are
 //! wrapped in one [`Transformed`].
 
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 use prismtext_scene as sff;
 
 use super::{push_material, BuildOptions, BuildReport, MaterialTable};
 use crate::accel::Bvh;
+use crate::error::{BuildWarning, BuildWarningKind, ObjectError};
 use crate::geometry::Affine;
 use crate::material::{Material, Surface};
 use crate::shape::{
     BicubicPatch, Cone, Csg, CsgOp, Cuboid, GlyphPrism, MaterialId, Polygon, Shape, Sphere,
     Transformed, Triangle,
 };
-use crate::text::{layout_run, FontLibrary, TextSettings};
+use crate::text::{layout_run, FontLibrary, TextError, TextSettings};
 use crate::RenderError;
 
 /// Texture kinds this renderer applies (the others are named in one warning each).
@@ -30,10 +31,10 @@ pub(super) struct Context<'a> {
     pub texture_kinds_warned: Vec<u32>,
 }
 
-fn err(o: &sff::Object, message: impl Into<String>) -> RenderError {
+fn err(o: &sff::Object, kind: ObjectError) -> RenderError {
     RenderError::Object {
-        location: format!("{}: ", o.location),
-        message: message.into(),
+        location: o.location.clone(),
+        kind,
     }
 }
 
@@ -66,16 +67,19 @@ impl Context<'_> {
         .ok_or_else(|| {
             err(
                 o,
-                format!(
-                    "surface {surface} does not exist (the scene defines {})",
-                    self.surfaces.len()
-                ),
+                ObjectError::MissingSurface {
+                    surface,
+                    defined: self.surfaces.len(),
+                },
             )
         })
     }
 
-    fn warn(&mut self, msg: String) {
-        self.report.warnings.push(msg);
+    fn warn(&mut self, location: &sff::Location, kind: BuildWarningKind) {
+        self.report.warnings.push(BuildWarning {
+            location: location.clone(),
+            kind,
+        });
     }
 
     fn textures(&mut self, o: &sff::Object) {
@@ -83,11 +87,13 @@ impl Context<'_> {
             let code = t.kind.code();
             if !IMPLEMENTED_TEXTURES.contains(&code) && !self.texture_kinds_warned.contains(&code) {
                 self.texture_kinds_warned.push(code);
-                self.warn(format!(
-                    "{}: warning: texture {} (type {code}) is not implemented; its objects keep their plain surface",
-                    t.location,
-                    t.kind.name()
-                ));
+                self.warn(
+                    &t.location,
+                    BuildWarningKind::TextureNotImplemented {
+                        name: t.kind.name(),
+                        code,
+                    },
+                );
             }
         }
     }
@@ -102,12 +108,11 @@ impl Context<'_> {
         let xf = match (&o.transform, parent) {
             (None, p) => p,
             (Some(t), p) => {
-                let own = affine_of(t)
-                    .ok_or_else(|| err(o, "the transform is singular or projective (its last row must be 0 0 0 w, w != 0)"))?;
+                let own = affine_of(t).ok_or_else(|| err(o, ObjectError::BadTransform))?;
                 Some(match p {
                     Some(p) => p
                         .compose(&own)
-                        .ok_or_else(|| err(o, "the composed transform is singular"))?,
+                        .ok_or_else(|| err(o, ObjectError::SingularComposedTransform))?,
                     None => own,
                 })
             }
@@ -123,17 +128,14 @@ impl Context<'_> {
         match &o.kind {
             sff::ObjectKind::Sphere { center, radius } => {
                 if radius.is_nan() || *radius <= 0.0 {
-                    return Err(err(
-                        o,
-                        format!("sphere radius must be positive, got {radius}"),
-                    ));
+                    return Err(err(o, ObjectError::SphereRadius { radius: *radius }));
                 }
                 let m = self.material(o, o.surface)?;
                 out.push(wrap(Box::new(Sphere::new(*center, *radius, m))));
             }
             sff::ObjectKind::Box { center, half_size } => {
                 if half_size.is_nan() || half_size.min_element() <= 0.0 {
-                    return Err(err(o, "box sizes must be positive"));
+                    return Err(err(o, ObjectError::BoxSize));
                 }
                 let m = self.material(o, o.surface)?;
                 out.push(wrap(Box::new(Cuboid::new(*center, *half_size, m))));
@@ -145,13 +147,8 @@ impl Context<'_> {
                 apex_radius,
             } => {
                 let m = self.material(o, o.surface)?;
-                let c =
-                    Cone::new(*base, *base_radius, *apex, *apex_radius, m).ok_or_else(|| {
-                        err(
-                            o,
-                            "degenerate cone: base and apex coincide or both radii are 0",
-                        )
-                    })?;
+                let c = Cone::new(*base, *base_radius, *apex, *apex_radius, m)
+                    .ok_or_else(|| err(o, ObjectError::DegenerateCone))?;
                 out.push(wrap(Box::new(c)));
             }
             sff::ObjectKind::Patches(ps) => {
@@ -178,10 +175,10 @@ impl Context<'_> {
                     }
                 }
                 if degenerate > 0 {
-                    self.warn(format!(
-                        "{}: warning: {degenerate} degenerate polygon(s) skipped",
-                        o.location
-                    ));
+                    self.warn(
+                        &o.location,
+                        BuildWarningKind::DegeneratePolygons { count: degenerate },
+                    );
                 }
             }
             sff::ObjectKind::Triangles(ts) => {
@@ -210,16 +207,22 @@ impl Context<'_> {
                     }
                 }
                 if degenerate > 0 {
-                    self.warn(format!(
-                        "{}: warning: {degenerate} degenerate triangle(s) skipped",
-                        o.location
-                    ));
+                    self.warn(
+                        &o.location,
+                        BuildWarningKind::DegenerateTriangles { count: degenerate },
+                    );
                 }
             }
             sff::ObjectKind::Text(runs) => {
                 let m = self.material(o, o.surface)?;
                 for run in runs {
-                    self.text_run(o, run, m, xf, &mut out)?;
+                    self.text_run(run, m, xf, &mut out).map_err(|source| {
+                        RenderError::SceneText {
+                            location: run.location.clone(),
+                            string: run.string.clone(),
+                            source,
+                        }
+                    })?;
                 }
             }
             sff::ObjectKind::Csg { op, left, right } => {
@@ -263,23 +266,19 @@ impl Context<'_> {
         })
     }
 
+    /// The glyph prisms of one `AT` string.
     fn text_run(
         &mut self,
-        o: &sff::Object,
         run: &sff::TextRun,
         m: MaterialId,
         xf: Option<Affine>,
         out: &mut Vec<Box<dyn Shape>>,
-    ) -> Result<(), RenderError> {
-        let fail = |message: String| RenderError::Font {
-            location: format!("{}: ", run.location),
-            message: format!("text \"{}\": {message}", run.string),
-        };
-        let font = self.fonts.font(&run.font).map_err(fail)?;
+    ) -> Result<(), TextError> {
+        let font = self.fonts.font(&run.font)?;
         let encoding = if run.encoding.is_empty() {
             None
         } else {
-            Some(self.fonts.encoding(&run.encoding).map_err(fail)?)
+            Some(self.fonts.encoding(&run.encoding)?)
         };
         let settings = TextSettings {
             advance: run.orientation.advance,
@@ -294,12 +293,8 @@ impl Context<'_> {
             &settings,
             run.position,
             &run.items,
-        )
-        .map_err(fail)?;
+        )?;
         for g in layout.glyphs {
-            let figure = font
-                .figure(g.glyph)
-                .map_err(|e| fail(format!("glyph '{}': {e}", font.font.glyphs[g.glyph].name)))?;
             let mut pl = g.placement;
             if let Some(x) = xf {
                 pl.origin = x.point(pl.origin);
@@ -307,13 +302,9 @@ impl Context<'_> {
                 pl.y_axis = x.vector(pl.y_axis);
                 pl.z_axis = x.vector(pl.z_axis);
             }
-            let inst = prismtext_prism::PrismInstance::new(figure, pl)
-                .map_err(|e| fail(format!("glyph '{}': {e}", font.font.glyphs[g.glyph].name)))?;
-            out.push(Box::new(GlyphPrism::new(inst, m)));
+            out.push(Box::new(GlyphPrism::new(font.instance(g.glyph, pl)?, m)));
             self.report.glyph_instances += 1;
         }
-        let _ = DMat3::IDENTITY;
-        let _ = o;
         Ok(())
     }
 }

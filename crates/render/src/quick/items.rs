@@ -3,8 +3,23 @@
 
 use prismtext_scene::TextItem;
 
+/// A malformed `/name/` in a command-line string.
+#[derive(Clone, Debug, PartialEq, Eq, thiserror::Error)]
+#[non_exhaustive]
+pub enum ItemError {
+    /// White space inside the name.
+    #[error("glyph name '/{0}' holds white space (write the slash itself as /slash/)")]
+    SpaceInName(String),
+    /// The string ends before the closing `/`.
+    #[error("unterminated glyph name '/{0}' (write the slash itself as /slash/)")]
+    Unterminated(String),
+    /// `//`.
+    #[error("empty glyph name '//' (write the slash itself as /slash/)")]
+    EmptyName,
+}
+
 /// The items of one line. `Err` names an unterminated or empty `/name/`.
-pub fn parse_items(s: &str) -> Result<Vec<TextItem>, String> {
+pub fn parse_items(s: &str) -> Result<Vec<TextItem>, ItemError> {
     let mut items = Vec::new();
     let mut chars = s.chars();
     while let Some(c) = chars.next() {
@@ -15,21 +30,13 @@ pub fn parse_items(s: &str) -> Result<Vec<TextItem>, String> {
                 loop {
                     match chars.next() {
                         Some('/') => break,
-                        Some(ch) if ch.is_whitespace() => {
-                            return Err(format!(
-                                "glyph name '/{name}' holds white space (write the slash itself as /slash/)"
-                            ))
-                        }
+                        Some(ch) if ch.is_whitespace() => return Err(ItemError::SpaceInName(name)),
                         Some(ch) => name.push(ch),
-                        None => {
-                            return Err(format!(
-                                "unterminated glyph name '/{name}' (write the slash itself as /slash/)"
-                            ))
-                        }
+                        None => return Err(ItemError::Unterminated(name)),
                     }
                 }
                 if name.is_empty() {
-                    return Err("empty glyph name '//' (write the slash itself as /slash/)".into());
+                    return Err(ItemError::EmptyName);
                 }
                 items.push(TextItem::Named(name));
             }
@@ -55,7 +62,11 @@ mod tests {
                 TextItem::Char('b' as u32)
             ]
         );
-        assert!(parse_items("a/b").is_err());
-        assert!(parse_items("//").is_err());
+        assert_eq!(parse_items("a/b"), Err(ItemError::Unterminated("b".into())));
+        assert_eq!(
+            parse_items("/a b/"),
+            Err(ItemError::SpaceInName("a".into()))
+        );
+        assert_eq!(parse_items("//"), Err(ItemError::EmptyName));
     }
 }

@@ -6,7 +6,7 @@ mod label;
 mod sheet;
 mod text_scene;
 
-pub use items::parse_items;
+pub use items::{parse_items, ItemError};
 pub use label::{draw_label, label_width};
 pub use sheet::{sheet_world, SheetCell, SheetLayout, SheetOptions};
 pub use text_scene::{text_world, TextScene, TextSceneOptions};

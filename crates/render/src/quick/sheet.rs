@@ -81,9 +81,8 @@ pub fn sheet_world(
         opts.count.min(all - first)
     };
     if n == 0 {
-        return Err(RenderError::Font {
-            location: String::new(),
-            message: format!("{}: no glyphs to show", font.path.display()),
+        return Err(RenderError::NoGlyphs {
+            font: font.path.clone(),
         });
     }
     let cols = if opts.columns > 0 {
@@ -97,11 +96,7 @@ pub fn sheet_world(
     // 80% of the glyph area of a cell (1 unit wide, 1 unit tall above a 0.25 label strip).
     let boxes: Vec<Option<kurbo::Rect>> = (first..first + n)
         .map(|i| font.glyph(i).map(|g| g.bounding_box()))
-        .collect::<Result<_, _>>()
-        .map_err(|message| RenderError::Font {
-            location: String::new(),
-            message,
-        })?;
+        .collect::<Result<_, _>>()?;
     let (mut ymin, mut ymax, mut wmax) = (0.0f64, 0.0f64, 0.0f64);
     for b in boxes.iter().flatten() {
         ymin = ymin.min(b.y0);
@@ -134,25 +129,8 @@ pub fn sheet_world(
                 y_axis: DVec3::Y * scale,
                 z_axis: DVec3::NEG_Z * 0.12,
             };
-            let fig = font.figure(gi).map_err(|e| RenderError::Font {
-                location: String::new(),
-                message: format!(
-                    "{}: glyph '{}': {e}",
-                    font.path.display(),
-                    font.font.glyphs[gi].name
-                ),
-            })?;
-            if !fig.is_empty() {
-                let inst = prismtext_prism::PrismInstance::new(fig, pl).map_err(|e| {
-                    RenderError::Font {
-                        location: String::new(),
-                        message: format!(
-                            "{}: glyph '{}': {e}",
-                            font.path.display(),
-                            font.font.glyphs[gi].name
-                        ),
-                    }
-                })?;
+            let inst = font.instance(gi, pl)?;
+            if !inst.figure().is_empty() {
                 shapes.push(Box::new(GlyphPrism::new(inst, mat)));
             }
         }
@@ -171,11 +149,10 @@ pub fn sheet_world(
     let eye = center + DVec3::new(0.0, 0.0, dist);
     let half_h = (grid_w * 0.5 / dist).atan().to_degrees();
     let half_v = (grid_h * 0.5 / dist).atan().to_degrees();
-    let camera =
-        Camera::new(eye, center, DVec3::Y, half_h, half_v).ok_or_else(|| RenderError::View {
-            location: String::new(),
-            message: "cannot frame the sheet".into(),
-        })?;
+    let camera = Camera::new(eye, center, DVec3::Y, half_h, half_v).ok_or(RenderError::View {
+        file: None,
+        reason: "cannot frame the sheet",
+    })?;
     // Light from the upper left, in front: caps lit evenly, walls of the extrusion shaded.
     let s = grid_w.max(grid_h);
     let lights = vec![Light::new(

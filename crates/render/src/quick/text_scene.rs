@@ -12,7 +12,7 @@ use crate::integrator::Attenuation;
 use crate::light::{Light, LightKind};
 use crate::material::{Material, Rgb, Surface};
 use crate::shape::{GlyphPrism, MaterialId, Polygon, Shape};
-use crate::text::{layout_run, LoadedFont, TextSettings};
+use crate::text::{layout_run, LoadedFont, TextError, TextSettings};
 use crate::world::World;
 use crate::RenderError;
 
@@ -58,9 +58,9 @@ pub fn text_world(
     text: &str,
     opts: &TextSceneOptions,
 ) -> Result<TextScene, RenderError> {
-    let font_err = |message: String| RenderError::Font {
-        location: String::new(),
-        message: format!("text \"{text}\": {message}"),
+    let text_err = |source: TextError| RenderError::Text {
+        string: text.to_string(),
+        source,
     };
     let info = &font.font.info;
     let line_height = match (info.ascender, info.descender) {
@@ -82,17 +82,18 @@ pub fn text_world(
     let mut bounds = Aabb::EMPTY;
     // Lay out every line, then centre each line on x = 0.
     for (i, line) in text.split('\n').enumerate() {
-        let items = parse_items(line).map_err(&font_err)?;
+        let items = parse_items(line).map_err(|source| RenderError::TextItems {
+            string: text.to_string(),
+            source,
+        })?;
         let y = -(i as f64) * line_height;
-        let layout = layout_run(font, None, &settings, DVec3::new(0.0, y, 0.0), &items)
-            .map_err(&font_err)?;
+        let layout =
+            layout_run(font, None, &settings, DVec3::new(0.0, y, 0.0), &items).map_err(text_err)?;
         let shift = DVec3::new(-layout.end.x * 0.5, 0.0, 0.0);
         for g in layout.glyphs {
             let mut pl = g.placement;
             pl.origin += shift;
-            let figure = font.figure(g.glyph).map_err(|e| font_err(e.to_string()))?;
-            let inst = prismtext_prism::PrismInstance::new(figure, pl)
-                .map_err(|e| font_err(e.to_string()))?;
+            let inst = font.instance(g.glyph, pl).map_err(text_err)?;
             let gp = GlyphPrism::new(inst, text_mat);
             bounds = bounds.union(&gp.bounds());
             shapes.push(Box::new(gp));
@@ -100,9 +101,9 @@ pub fn text_world(
     }
     let glyphs = shapes.len();
     if bounds.is_empty() {
-        return Err(font_err(
-            "nothing to draw (only spaces or empty glyphs)".into(),
-        ));
+        return Err(RenderError::NothingToDraw {
+            string: text.to_string(),
+        });
     }
     let size = bounds.size();
     let span = size.x.max(size.y).max(0.5);
@@ -133,11 +134,10 @@ pub fn text_world(
     let dist = fit_w.max(fit_h) + size.z;
     let look = center + DVec3::new(0.0, -0.05 * size.y, 0.0);
     let eye = look + dir * dist;
-    let camera =
-        Camera::new(eye, look, DVec3::Y, half_h, half_v).ok_or_else(|| RenderError::View {
-            location: String::new(),
-            message: "cannot frame the text".into(),
-        })?;
+    let camera = Camera::new(eye, look, DVec3::Y, half_h, half_v).ok_or(RenderError::View {
+        file: None,
+        reason: "cannot frame the text",
+    })?;
     let s = span.max(size.x);
     let lights = vec![
         // Key: a soft sphere light above, left and in front.

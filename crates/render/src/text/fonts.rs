@@ -8,8 +8,9 @@ use std::path::{Path, PathBuf};
 use std::sync::{Arc, OnceLock};
 
 use prismtext_ppf::{Encoding, Font, Glyph, OutlineRef};
-use prismtext_prism::PreparedFigure;
+use prismtext_prism::{Placement, PreparedFigure, PrismInstance};
 
+use super::error::TextError;
 use super::fallback;
 use super::search::SearchPaths;
 
@@ -22,11 +23,11 @@ pub struct LoadedFont {
     pub path: PathBuf,
     /// The file's text and where each glyph's outline is in it (`None`: `font` is complete).
     source: Option<(String, Vec<OutlineRef>)>,
-    outlines: Vec<OnceLock<Result<Glyph, String>>>,
+    outlines: Vec<OnceLock<Result<Glyph, TextError>>>,
     by_name: HashMap<String, usize>,
     by_unicode: HashMap<u32, usize>,
     kerning: HashMap<(usize, usize), f64>,
-    figures: Vec<OnceLock<Result<Arc<PreparedFigure>, String>>>,
+    figures: Vec<OnceLock<Result<Arc<PreparedFigure>, TextError>>>,
 }
 
 impl LoadedFont {
@@ -36,8 +37,9 @@ impl LoadedFont {
     }
 
     /// Reads a font file's index; outlines are read when first used.
-    pub fn read(path: &Path) -> Result<Self, String> {
-        let (text, index) = prismtext_ppf::read_ppf_index(path).map_err(|e| e.to_string())?;
+    pub fn read(path: &Path) -> Result<Self, TextError> {
+        let (text, index) =
+            prismtext_ppf::read_ppf_index(path).map_err(|e| TextError::Read(Arc::new(e)))?;
         Ok(Self::with_source(
             index.font,
             path.to_path_buf(),
@@ -103,7 +105,7 @@ impl LoadedFont {
 
     /// Glyph `index` with its outline, read on first use (the error names the file, line and
     /// column).
-    pub fn glyph(&self, index: usize) -> Result<&Glyph, String> {
+    pub fn glyph(&self, index: usize) -> Result<&Glyph, TextError> {
         let Some((text, refs)) = &self.source else {
             return Ok(&self.font.glyphs[index]);
         };
@@ -112,7 +114,7 @@ impl LoadedFont {
                 let header = &self.font.glyphs[index];
                 let contours =
                     prismtext_ppf::read_outline(&self.path, text, refs[index], &header.name)
-                        .map_err(|e| e.to_string())?;
+                        .map_err(|e| TextError::Outline(Arc::new(e)))?;
                 Ok(Glyph {
                     contours,
                     ..header.clone()
@@ -123,15 +125,30 @@ impl LoadedFont {
     }
 
     /// The prepared figure of glyph `index`, built on first use.
-    pub fn figure(&self, index: usize) -> Result<Arc<PreparedFigure>, String> {
+    pub fn figure(&self, index: usize) -> Result<Arc<PreparedFigure>, TextError> {
         self.figures[index]
             .get_or_init(|| {
                 let g = self.glyph(index)?;
                 PreparedFigure::new(g, self.font.info.fill_rule)
                     .map(Arc::new)
-                    .map_err(|e| format!("{}: glyph '{}': {e}", self.path.display(), g.name))
+                    .map_err(|source| self.glyph_error(index, source))
             })
             .clone()
+    }
+
+    /// Glyph `index` placed by `placement`: its shared figure in a prism instance. This is how
+    /// every glyph of a scene, a text or a sheet becomes geometry.
+    pub fn instance(&self, index: usize, placement: Placement) -> Result<PrismInstance, TextError> {
+        let figure = self.figure(index)?;
+        PrismInstance::new(figure, placement).map_err(|source| self.glyph_error(index, source))
+    }
+
+    fn glyph_error(&self, index: usize, source: prismtext_prism::Error) -> TextError {
+        TextError::Glyph {
+            font: self.path.clone(),
+            glyph: self.font.glyphs[index].name.clone(),
+            source,
+        }
     }
 
     /// Number of figures prepared so far and their total memory, bytes.
@@ -165,20 +182,21 @@ impl FontLibrary {
         &self.search
     }
 
-    /// Finds and loads a font by the name a scene gives. The error message names every place
-    /// that was tried, or the parse error.
-    pub fn font(&mut self, name: &str) -> Result<Arc<LoadedFont>, String> {
-        let path = self.search.font(name).ok_or_else(|| {
-            format!(
-                "font file '{name}' not found (looked for {})",
-                list(&self.search.tried(name, "fonts"))
-            )
-        })?;
+    /// Finds and loads a font by the name a scene gives. The error names every place that was
+    /// tried, or is the parse error.
+    pub fn font(&mut self, name: &str) -> Result<Arc<LoadedFont>, TextError> {
+        let path = self
+            .search
+            .font(name)
+            .ok_or_else(|| TextError::FontNotFound {
+                name: name.to_string(),
+                tried: self.search.tried(name, "fonts"),
+            })?;
         self.font_at(&path)
     }
 
     /// Loads a font from a path.
-    pub fn font_at(&mut self, path: &Path) -> Result<Arc<LoadedFont>, String> {
+    pub fn font_at(&mut self, path: &Path) -> Result<Arc<LoadedFont>, TextError> {
         let key = path.canonicalize().unwrap_or_else(|_| path.to_path_buf());
         if let Some(f) = self.fonts.get(&key) {
             return Ok(f.clone());
@@ -189,18 +207,20 @@ impl FontLibrary {
     }
 
     /// Finds and loads an encoding by the name a scene gives.
-    pub fn encoding(&mut self, name: &str) -> Result<Arc<Encoding>, String> {
-        let path = self.search.encoding(name).ok_or_else(|| {
-            format!(
-                "encoding file '{name}' not found (looked for {})",
-                list(&self.search.tried(name, "encodings"))
-            )
-        })?;
+    pub fn encoding(&mut self, name: &str) -> Result<Arc<Encoding>, TextError> {
+        let path = self
+            .search
+            .encoding(name)
+            .ok_or_else(|| TextError::EncodingNotFound {
+                name: name.to_string(),
+                tried: self.search.tried(name, "encodings"),
+            })?;
         let key = path.canonicalize().unwrap_or_else(|_| path.clone());
         if let Some(e) = self.encodings.get(&key) {
             return Ok(e.clone());
         }
-        let enc = Arc::new(prismtext_ppf::read_ppe(&path).map_err(|e| e.to_string())?);
+        let enc =
+            Arc::new(prismtext_ppf::read_ppe(&path).map_err(|e| TextError::Read(Arc::new(e)))?);
         self.encodings.insert(key, enc.clone());
         Ok(enc)
     }
@@ -212,12 +232,4 @@ impl FontLibrary {
             .map(|f| f.prepared())
             .fold((0, 0), |(a, b), (c, d)| (a + c, b + d))
     }
-}
-
-fn list(paths: &[PathBuf]) -> String {
-    paths
-        .iter()
-        .map(|p| p.display().to_string())
-        .collect::<Vec<_>>()
-        .join(", ")
 }

@@ -12,6 +12,7 @@ use prismtext_ppf::Encoding;
 use prismtext_prism::Placement;
 use prismtext_scene::TextItem;
 
+use super::error::TextError;
 use super::fonts::LoadedFont;
 
 /// The settings in force for a string (all persist across text objects in a scene).
@@ -57,11 +58,11 @@ pub fn layout_run(
     settings: &TextSettings,
     position: DVec3,
     items: &[TextItem],
-) -> Result<RunLayout, String> {
+) -> Result<RunLayout, TextError> {
     let a = settings
         .advance
         .try_normalize()
-        .ok_or("the advance direction has zero length")?;
+        .ok_or(TextError::ZeroAdvance)?;
     let sx = settings.scale.x;
     let metrics = font.has_metrics();
     let mut pen = position;
@@ -81,31 +82,31 @@ pub fn layout_run(
                 prev = None;
                 continue;
             }
-            TextItem::Named(name) => font.glyph_by_name(name).ok_or_else(|| {
-                format!("glyph '/{name}/' is not in font {}", font.path.display())
-            })?,
+            TextItem::Named(name) => {
+                font.glyph_by_name(name)
+                    .ok_or_else(|| TextError::NamedGlyphMissing {
+                        name: name.clone(),
+                        font: font.path.clone(),
+                    })?
+            }
             TextItem::Char(c) => {
                 let by_encoding = encoding.and_then(|e| e.name_for(*c));
                 match by_encoding {
-                    Some(name) => font.glyph_by_name(name).ok_or_else(|| {
-                        format!(
-                            "glyph '{name}' (for {}) is not in font {}",
-                            describe(*c),
-                            font.path.display()
-                        )
-                    })?,
-                    None => font.glyph_for_char(*c).ok_or_else(|| {
-                        let enc = if encoding.is_some() {
-                            "not in the encoding, and "
-                        } else {
-                            ""
-                        };
-                        format!(
-                            "{} is {enc}not in font {}",
-                            describe(*c),
-                            font.path.display()
-                        )
-                    })?,
+                    Some(name) => {
+                        font.glyph_by_name(name)
+                            .ok_or_else(|| TextError::EncodedGlyphMissing {
+                                name: name.to_string(),
+                                code: *c,
+                                font: font.path.clone(),
+                            })?
+                    }
+                    None => font
+                        .glyph_for_char(*c)
+                        .ok_or_else(|| TextError::CharMissing {
+                            code: *c,
+                            encoding: encoding.is_some(),
+                            font: font.path.clone(),
+                        })?,
                 }
             }
         };
@@ -125,7 +126,10 @@ pub fn layout_run(
                 settings.scale.y,
                 settings.scale.z,
             )
-            .map_err(|e| format!("cannot place glyph '{}': {e}", g.name))?;
+            .map_err(|source| TextError::Placement {
+                glyph: g.name.clone(),
+                source,
+            })?;
             glyphs.push(GlyphPlacement {
                 glyph: index,
                 placement,
@@ -140,11 +144,4 @@ pub fn layout_run(
         prev = Some(index);
     }
     Ok(RunLayout { glyphs, end: pen })
-}
-
-fn describe(c: u32) -> String {
-    match char::from_u32(c) {
-        Some(ch) if !ch.is_control() => format!("character '{ch}' (U+{c:04X})"),
-        _ => format!("character U+{c:04X}"),
-    }
 }
