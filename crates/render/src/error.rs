@@ -3,6 +3,7 @@
 //! Errors about a scene record carry its [`Location`]; a failure with a cause (an I/O error, a
 //! font that cannot be read, a glyph that cannot be placed) keeps it as the error's `source`,
 //! which the message does not repeat: print the chain (`anyhow`'s `{:#}`) for the whole story.
+//! Text errors are boxed: they are large, and errors are rare.
 
 use std::fmt;
 use std::path::PathBuf;
@@ -76,7 +77,7 @@ pub enum RenderError {
         string: String,
         /// What failed.
         #[source]
-        source: TextError,
+        source: Box<TextError>,
     },
     /// The string of a generated text scene cannot be drawn.
     #[error("text \"{string}\"")]
@@ -85,7 +86,7 @@ pub enum RenderError {
         string: String,
         /// What failed.
         #[source]
-        source: TextError,
+        source: Box<TextError>,
     },
     /// The string of a generated text scene has a malformed `/name/`.
     #[error("text \"{string}\"")]
@@ -110,7 +111,13 @@ pub enum RenderError {
     },
     /// A font, or a glyph of it, cannot be used (the message names the file and glyph).
     #[error(transparent)]
-    Font(#[from] TextError),
+    Font(Box<TextError>),
+}
+
+impl From<TextError> for RenderError {
+    fn from(e: TextError) -> Self {
+        RenderError::Font(Box::new(e))
+    }
 }
 
 fn file_prefix(file: &Option<PathBuf>) -> String {

@@ -220,7 +220,7 @@ impl Context<'_> {
                         RenderError::SceneText {
                             location: run.location.clone(),
                             string: run.string.clone(),
-                            source,
+                            source: Box::new(source),
                         }
                     })?;
                 }
@@ -306,5 +306,108 @@ impl Context<'_> {
             self.report.glyph_instances += 1;
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::error::Error as _;
+    use std::path::Path;
+
+    use super::super::{build_world, BuildOptions};
+    use crate::error::{BuildWarningKind, ObjectError};
+    use crate::text::{FontLibrary, SearchPaths, TextError};
+    use crate::RenderError;
+
+    /// A scene around an Objects list body, whose first line is line 16.
+    fn scene(objects: &str) -> prismtext_scene::Scene {
+        let text = format!(
+            "View\n0 0 10\n0 0 0\n0 1 0\n30 30\nColors\n0 0 0\n0.1 0.1 0.1\nLights\n\
+             1 0 5 10 1 1 1\n\nSurfaces\n1 0.9 0.2 0.2 0.9 0.9 0.9 0 0 0 0 0 0 0 0\n\nObjects\n\
+             {objects}"
+        );
+        prismtext_scene::parse_scene(&text, Some(Path::new("s.sff")))
+            .unwrap()
+            .0
+    }
+
+    fn build(objects: &str) -> Result<crate::build::BuildReport, RenderError> {
+        let mut fonts = FontLibrary::new(SearchPaths::default());
+        build_world(&scene(objects), &mut fonts, &BuildOptions::default()).map(|(_, r)| r)
+    }
+
+    #[test]
+    fn a_missing_font_is_the_source_of_the_text_objects_error() {
+        let e = build(
+            "7 1 1 -\nSPACING 0 SCALE 1 1 1 ORIENTATION 1 0 0 0 1 0 0 0 1 \
+             FONT no-such-font.ppf ENCODING x.ppe\nAT 0 0 0 \"ab\"\n\n",
+        )
+        .expect_err("the font does not exist");
+        let RenderError::SceneText {
+            location,
+            string,
+            source,
+        } = &e
+        else {
+            panic!("{e:?}")
+        };
+        assert_eq!((location.line, location.column), (18, 1));
+        assert_eq!(location.file.to_str(), Some("s.sff"));
+        assert_eq!(string, "ab");
+        let TextError::FontNotFound { name, tried } = source.as_ref() else {
+            panic!("{source:?}")
+        };
+        assert_eq!(name, "no-such-font.ppf");
+        assert!(tried.iter().any(|p| p.ends_with("no-such-font.ppf")));
+        assert_eq!(e.to_string(), "s.sff:18:1: text \"ab\"");
+        let cause = e.source().expect("the font error is the source");
+        assert!(
+            cause
+                .to_string()
+                .starts_with("font file 'no-such-font.ppf' not found (looked for "),
+            "{cause}"
+        );
+    }
+
+    #[test]
+    fn a_projective_transform_names_its_object() {
+        // The sphere is on line 16, its transform's last row is not 0 0 0 w.
+        let e = build("1 1 1 0 0 0 1\n65 0 1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1\n\n")
+            .expect_err("a projective transform is refused");
+        let RenderError::Object { location, kind } = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(*kind, ObjectError::BadTransform);
+        assert_eq!((location.line, location.column), (16, 1));
+        assert!(e
+            .to_string()
+            .starts_with("s.sff:16:1: the transform is singular"));
+        assert!(e.source().is_none());
+    }
+
+    #[test]
+    fn unimplemented_textures_warn_once_with_their_code() {
+        // Two spheres with a MARBLE texture (type 4): one warning, at the first texture.
+        let marble = "64 4 0 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n";
+        let report = build(&format!("1 1 1 0 0 0 1\n{marble}1 1 1 3 0 0 1\n{marble}\n")).unwrap();
+        assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
+        let w = &report.warnings[0];
+        assert_eq!(
+            w.kind,
+            BuildWarningKind::TextureNotImplemented {
+                name: "MARBLE",
+                code: 4
+            }
+        );
+        assert_eq!(
+            (w.kind.code(), w.kind.name()),
+            ("W0401", "texture-not-implemented")
+        );
+        assert_eq!(w.location.line, 17);
+        assert!(
+            w.to_string()
+                .starts_with("s.sff:17:1: warning: texture MARBLE (type 4)"),
+            "{w}"
+        );
     }
 }

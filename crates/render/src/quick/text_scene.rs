@@ -60,7 +60,7 @@ pub fn text_world(
 ) -> Result<TextScene, RenderError> {
     let text_err = |source: TextError| RenderError::Text {
         string: text.to_string(),
-        source,
+        source: Box::new(source),
     };
     let info = &font.font.info;
     let line_height = match (info.ascender, info.descender) {

@@ -233,3 +233,93 @@ impl FontLibrary {
             .fold((0, 0), |(a, b), (c, d)| (a + c, b + d))
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use std::error::Error as _;
+
+    use glam::DVec3;
+    use prismtext_prism::Placement;
+
+    use super::*;
+
+    /// Writes `text` as a font file in a fresh directory and reads its index.
+    fn font(name: &str, text: &str) -> LoadedFont {
+        let dir = std::env::temp_dir().join(format!(
+            "prismtext-render-fonts-{}-{name}",
+            std::process::id()
+        ));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join(format!("{name}.ppf"));
+        std::fs::write(&path, text).unwrap();
+        LoadedFont::read(&path).unwrap()
+    }
+
+    fn upright() -> Placement {
+        Placement {
+            origin: DVec3::ZERO,
+            x_axis: DVec3::X,
+            y_axis: DVec3::Y,
+            z_axis: DVec3::Z,
+        }
+    }
+
+    #[test]
+    fn a_glyph_too_small_to_prepare_names_font_and_glyph_with_the_cause() {
+        let f = font("tiny", "/A\n1\n3\nl 0 0\nl 1e-40 0\nl 0 1e-40\n");
+        let e = f.instance(0, upright()).expect_err("1e-40 em is refused");
+        let TextError::Glyph {
+            font,
+            glyph,
+            source,
+        } = &e
+        else {
+            panic!("{e:?}")
+        };
+        assert!(font.ends_with("tiny.ppf"));
+        assert_eq!(glyph, "A");
+        assert!(matches!(
+            source,
+            prismtext_prism::Error::FigureOutOfRange { .. }
+        ));
+        assert_eq!(e.to_string(), format!("{}: glyph 'A'", f.path.display()));
+        assert_eq!(e.source().unwrap().to_string(), source.to_string());
+    }
+
+    #[test]
+    fn a_flat_placement_is_refused_by_the_instance_helper() {
+        let f = font("square", "/B\n1\n4\nl 0 0\nl 1 0\nl 1 1\nl 0 1\n");
+        let flat = Placement {
+            z_axis: DVec3::X,
+            ..upright()
+        };
+        let e = f.instance(0, flat).expect_err("dependent axes");
+        assert!(matches!(
+            &e,
+            TextError::Glyph {
+                glyph,
+                source: prismtext_prism::Error::DependentAxes { .. },
+                ..
+            } if glyph == "B"
+        ));
+        // The same glyph upright is fine, and shares the figure prepared for the failed try.
+        let inst = f.instance(0, upright()).unwrap();
+        assert!(Arc::ptr_eq(inst.figure(), &f.figure(0).unwrap()));
+    }
+
+    #[test]
+    fn a_broken_outline_is_reported_when_the_glyph_is_used() {
+        let f = font("broken", "/C\n1\n3\nl 0 0\nl 0.1x 0\nl 0 1\n");
+        let e = f.glyph(0).expect_err("'0.1x' is not a number");
+        let TextError::Outline(inner) = &e else {
+            panic!("{e:?}")
+        };
+        let prismtext_ppf::Error::Parse(p) = inner.as_ref() else {
+            panic!("{inner:?}")
+        };
+        assert_eq!((p.location.line, p.location.column), (5, 3));
+        assert!(e.to_string().contains("broken.ppf:5:3"), "{e}");
+        // The failure is cached: the figure reports the same error.
+        assert_eq!(f.figure(0).err().unwrap().to_string(), e.to_string());
+    }
+}
