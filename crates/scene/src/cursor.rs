@@ -5,7 +5,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::error::Error;
+use crate::error::{Error, Found};
 use crate::model::Location;
 
 /// Result alias of the parser.
@@ -117,19 +117,26 @@ impl<'a> Cursor<'a> {
         self.skip_ws();
         let tok = self.token_here();
         if self.line != start.line {
-            let next = if tok.is_empty() {
-                "the file ends".to_string()
-            } else {
-                format!("next: {} on line {}", describe_token(tok), self.line)
-            };
+            let next = (!tok.is_empty()).then(|| (shorten(tok), self.line));
             let location = self.loc_of(eol);
             self.restore(start);
-            return Error::Syntax {
+            return Error::Expected {
                 location,
-                message: format!("expected {what}, found end of line ({next})"),
+                expected: what.to_string(),
+                found: Found::EndOfLine { next },
+                notes: Vec::new(),
             };
         }
-        self.error(format!("expected {what}, found {}", describe_token(tok)))
+        Error::Expected {
+            location: self.loc(),
+            expected: what.to_string(),
+            found: if tok.is_empty() {
+                Found::EndOfFile
+            } else {
+                Found::Token(shorten(tok))
+            },
+            notes: Vec::new(),
+        }
     }
 
     /// Reads a C real (`%lf`): skips white space, then takes the longest numeric prefix. NaN,
@@ -296,16 +303,13 @@ pub(crate) struct SavedPos {
     line_start: usize,
 }
 
-/// `'tok'` (shortened when long) or `end of file`.
-pub(crate) fn describe_token(tok: &str) -> String {
-    if tok.is_empty() {
-        return "end of file".to_string();
-    }
+/// The first 24 characters of a token, with `…` when it is longer.
+fn shorten(tok: &str) -> String {
     let mut shown: String = tok.chars().take(24).collect();
     if tok.chars().count() > 24 {
         shown.push('…');
     }
-    format!("'{shown}'")
+    shown
 }
 
 /// Length in bytes of the longest prefix of `s` that C's `strtod` would read as a decimal real

@@ -16,7 +16,7 @@ pub mod model;
 mod parse;
 mod warning;
 
-pub use error::Error;
+pub use error::{Error, Found, Note};
 pub use model::*;
 pub use warning::{Warning, WarningKind};
 

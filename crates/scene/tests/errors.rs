@@ -183,11 +183,59 @@ fn unreadable_scene_file_has_its_cause() {
 }
 
 #[test]
-fn syntax_errors_have_no_source() {
+fn an_unexpected_token_is_a_typed_expected_error() {
     let e = parse(&with_line(2, "25 x 7")).unwrap_err();
+    let Error::Expected {
+        location,
+        expected,
+        found,
+        notes,
+    } = &e
+    else {
+        panic!("{e:?}")
+    };
+    assert_eq!((location.line, location.column), (2, 4));
+    assert_eq!(expected, "3 numbers for Eye");
+    assert_eq!(*found, Found::Token("x".into()));
+    assert!(notes.is_empty());
     assert!(std::error::Error::source(&e).is_none());
     assert_eq!(e.with_sources(), e.to_string());
-    assert_eq!((e.location().line, e.location().column), (2, 4));
+}
+
+#[test]
+fn a_field_missing_at_the_end_of_a_line_names_the_next_token() {
+    let e = parse(&with_line(10, "1 0 60 60 0.9 0.9")).unwrap_err();
+    let Error::Expected {
+        location, found, ..
+    } = &e
+    else {
+        panic!("{e:?}")
+    };
+    assert_eq!((location.line, location.column), (10, 18));
+    assert_eq!(
+        *found,
+        Found::EndOfLine {
+            next: Some(("Surfaces".into(), 12))
+        }
+    );
+}
+
+#[test]
+fn a_line_of_spaces_before_a_failing_record_adds_a_note() {
+    let e = parse(&with_line(11, "   ")).unwrap_err();
+    let Error::Expected { notes, .. } = &e else {
+        panic!("{e:?}")
+    };
+    assert_eq!(*notes, [Note::WhiteSpaceLine { line: 11 }]);
+}
+
+#[test]
+fn long_tokens_are_shortened() {
+    let e = parse(&with_line(2, "25 abcdefghijklmnopqrstuvwxyz 7")).unwrap_err();
+    let Error::Expected { found, .. } = &e else {
+        panic!("{e:?}")
+    };
+    assert_eq!(*found, Found::Token("abcdefghijklmnopqrstuvwx…".into()));
 }
 
 /// Warnings: each kind has its code and name, the message is its `Display`, and the location

@@ -11,7 +11,7 @@ use std::path::{Path, PathBuf};
 use std::sync::Arc;
 
 use crate::cursor::{Cursor, Res};
-use crate::error::Error;
+use crate::error::{Error, Note};
 use crate::model::*;
 use crate::warning::{Warning, WarningKind};
 
@@ -196,14 +196,10 @@ fn list<'a>(cur: &mut Cursor<'a>, mut record: impl FnMut(&mut Cursor<'a>) -> Res
         let blank_line = cur.line();
         match record(cur) {
             Ok(()) => {}
-            Err(Error::Syntax { location, message }) if blank && location.line <= blank_line => {
-                return Err(Error::Syntax {
-                    location,
-                    message: format!(
-                        "{message}; note: line {blank_line} holds only white space, which does \
-                         not end a list (make it empty)"
-                    ),
-                });
+            Err(e @ (Error::Syntax { .. } | Error::Expected { .. }))
+                if blank && e.location().line <= blank_line =>
+            {
+                return Err(e.with_note(Note::WhiteSpaceLine { line: blank_line }));
             }
             Err(e) => return Err(e),
         }

@@ -3,7 +3,7 @@
 use super::groups::{csg_placeholder, Close};
 use super::{data, positive, text, texture, Parser};
 use crate::cursor::{Cursor, Res};
-use crate::error::Error;
+use crate::error::{Error, Note};
 use crate::model::*;
 use crate::warning::WarningKind;
 
@@ -12,17 +12,12 @@ pub(crate) fn read_object(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<()> {
     let after_text = p.text_block_end.take();
     let (ty, location) = match cur.integer_loc("an object type (1-7, 64-67)") {
         Ok(t) => t,
-        Err(Error::Syntax { location, message }) => {
-            let message = match after_text {
-                Some(line) => format!(
-                    "{message}; note: the white-space line {line} ended the text block before \
-                     it, so the Objects list goes on (end it with another empty line)"
-                ),
-                None => message,
-            };
-            return Err(Error::Syntax { location, message });
+        Err(e) => {
+            return Err(match after_text {
+                Some(line) => e.with_note(Note::TextBlockEnded { line }),
+                None => e,
+            })
         }
-        Err(e) => return Err(e),
     };
     match ty {
         1..=7 => primitive(p, cur, ty, location),
