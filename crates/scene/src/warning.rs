@@ -225,7 +225,34 @@ mod tests {
     fn codes_are_distinct_and_in_the_scene_range() {
         let kinds = [
             WarningKind::Latin1,
+            WarningKind::RecordContinues {
+                record: "sphere".into(),
+                start_line: 1,
+                end_line: 2,
+            },
             WarningKind::NoObjects,
+            WarningKind::HeaderLooksLikeData {
+                section: "View",
+                line: "1".into(),
+            },
+            WarningKind::ViewAngleRange {
+                which: "vertical",
+                angle: 0.1,
+            },
+            WarningKind::RefractionBelowOne { index: 0.5 },
+            WarningKind::ConeApexWider {
+                apex_radius: 2.0,
+                base_radius: 1.0,
+            },
+            WarningKind::ShortList {
+                opened_line: 1,
+                objects: 0,
+            },
+            WarningKind::UnusedVertices {
+                record: "patch",
+                given: 5,
+                used: 4,
+            },
             WarningKind::ZeroTransform,
             WarningKind::SingularTransform,
             WarningKind::TextWithoutAt,
@@ -243,6 +270,10 @@ mod tests {
         codes.sort_unstable();
         codes.dedup();
         assert_eq!(codes.len(), kinds.len());
-        assert!(kinds.iter().all(|k| !k.name().is_empty()));
+        let mut names: Vec<&str> = kinds.iter().map(WarningKind::name).collect();
+        names.sort_unstable();
+        names.dedup();
+        assert_eq!(names.len(), kinds.len());
+        assert_eq!(kinds.len(), 16, "every kind is listed here");
     }
 }
