@@ -10,8 +10,8 @@ use prismtext_render::text::{data_dirs, FontLibrary, LoadedFont, SearchPaths};
 pub(crate) fn load_font(name: Option<&str>) -> anyhow::Result<Arc<LoadedFont>> {
     let mut lib = FontLibrary::new(SearchPaths::for_scene(None));
     match name {
-        Some(n) if Path::new(n).is_file() => lib.font_at(Path::new(n)).map_err(anyhow::Error::msg),
-        Some(n) => lib.font(n).map_err(anyhow::Error::msg),
+        Some(n) if Path::new(n).is_file() => lib.font_at(Path::new(n)).map_err(anyhow::Error::from),
+        Some(n) => lib.font(n).map_err(anyhow::Error::from),
         None => {
             let path = default_font().ok_or_else(|| {
                 anyhow::anyhow!(
@@ -23,7 +23,7 @@ pub(crate) fn load_font(name: Option<&str>) -> anyhow::Result<Arc<LoadedFont>> {
                         .join(", ")
                 )
             })?;
-            lib.font_at(&path).map_err(anyhow::Error::msg)
+            lib.font_at(&path).map_err(anyhow::Error::from)
         }
     }
 }

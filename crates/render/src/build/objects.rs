@@ -3,18 +3,19 @@
 //! patches and glyphs absorb them into their own coordinates; spheres, boxes and cones are
 //! wrapped in one [`Transformed`].
 
-use glam::{DMat3, DVec3};
+use glam::DVec3;
 use prismtext_scene as sff;
 
 use super::{push_material, BuildOptions, BuildReport, MaterialTable};
 use crate::accel::Bvh;
+use crate::error::{BuildWarning, BuildWarningKind, ObjectError};
 use crate::geometry::Affine;
 use crate::material::{Material, Surface};
 use crate::shape::{
     BicubicPatch, Cone, Csg, CsgOp, Cuboid, GlyphPrism, MaterialId, Polygon, Shape, Sphere,
     Transformed, Triangle,
 };
-use crate::text::{layout_run, FontLibrary, TextSettings};
+use crate::text::{layout_run, FontLibrary, TextError, TextSettings};
 use crate::RenderError;
 
 /// Texture kinds this renderer applies (the others are named in one warning each).
@@ -30,10 +31,10 @@ pub(super) struct Context<'a> {
     pub texture_kinds_warned: Vec<u32>,
 }
 
-fn err(o: &sff::Object, message: impl Into<String>) -> RenderError {
+fn err(o: &sff::Object, kind: ObjectError) -> RenderError {
     RenderError::Object {
-        location: format!("{}: ", o.location),
-        message: message.into(),
+        location: o.location.clone(),
+        kind,
     }
 }
 
@@ -66,16 +67,19 @@ impl Context<'_> {
         .ok_or_else(|| {
             err(
                 o,
-                format!(
-                    "surface {surface} does not exist (the scene defines {})",
-                    self.surfaces.len()
-                ),
+                ObjectError::MissingSurface {
+                    surface,
+                    defined: self.surfaces.len(),
+                },
             )
         })
     }
 
-    fn warn(&mut self, msg: String) {
-        self.report.warnings.push(msg);
+    fn warn(&mut self, location: &sff::Location, kind: BuildWarningKind) {
+        self.report.warnings.push(BuildWarning {
+            location: location.clone(),
+            kind,
+        });
     }
 
     fn textures(&mut self, o: &sff::Object) {
@@ -83,11 +87,13 @@ impl Context<'_> {
             let code = t.kind.code();
             if !IMPLEMENTED_TEXTURES.contains(&code) && !self.texture_kinds_warned.contains(&code) {
                 self.texture_kinds_warned.push(code);
-                self.warn(format!(
-                    "{}: warning: texture {} (type {code}) is not implemented; its objects keep their plain surface",
-                    t.location,
-                    t.kind.name()
-                ));
+                self.warn(
+                    &t.location,
+                    BuildWarningKind::TextureNotImplemented {
+                        name: t.kind.name(),
+                        code,
+                    },
+                );
             }
         }
     }
@@ -102,12 +108,11 @@ impl Context<'_> {
         let xf = match (&o.transform, parent) {
             (None, p) => p,
             (Some(t), p) => {
-                let own = affine_of(t)
-                    .ok_or_else(|| err(o, "the transform is singular or projective (its last row must be 0 0 0 w, w != 0)"))?;
+                let own = affine_of(t).ok_or_else(|| err(o, ObjectError::BadTransform))?;
                 Some(match p {
                     Some(p) => p
                         .compose(&own)
-                        .ok_or_else(|| err(o, "the composed transform is singular"))?,
+                        .ok_or_else(|| err(o, ObjectError::SingularComposedTransform))?,
                     None => own,
                 })
             }
@@ -123,17 +128,14 @@ impl Context<'_> {
         match &o.kind {
             sff::ObjectKind::Sphere { center, radius } => {
                 if radius.is_nan() || *radius <= 0.0 {
-                    return Err(err(
-                        o,
-                        format!("sphere radius must be positive, got {radius}"),
-                    ));
+                    return Err(err(o, ObjectError::SphereRadius { radius: *radius }));
                 }
                 let m = self.material(o, o.surface)?;
                 out.push(wrap(Box::new(Sphere::new(*center, *radius, m))));
             }
             sff::ObjectKind::Box { center, half_size } => {
                 if half_size.is_nan() || half_size.min_element() <= 0.0 {
-                    return Err(err(o, "box sizes must be positive"));
+                    return Err(err(o, ObjectError::BoxSize));
                 }
                 let m = self.material(o, o.surface)?;
                 out.push(wrap(Box::new(Cuboid::new(*center, *half_size, m))));
@@ -145,13 +147,8 @@ impl Context<'_> {
                 apex_radius,
             } => {
                 let m = self.material(o, o.surface)?;
-                let c =
-                    Cone::new(*base, *base_radius, *apex, *apex_radius, m).ok_or_else(|| {
-                        err(
-                            o,
-                            "degenerate cone: base and apex coincide or both radii are 0",
-                        )
-                    })?;
+                let c = Cone::new(*base, *base_radius, *apex, *apex_radius, m)
+                    .ok_or_else(|| err(o, ObjectError::DegenerateCone))?;
                 out.push(wrap(Box::new(c)));
             }
             sff::ObjectKind::Patches(ps) => {
@@ -178,10 +175,10 @@ impl Context<'_> {
                     }
                 }
                 if degenerate > 0 {
-                    self.warn(format!(
-                        "{}: warning: {degenerate} degenerate polygon(s) skipped",
-                        o.location
-                    ));
+                    self.warn(
+                        &o.location,
+                        BuildWarningKind::DegeneratePolygons { count: degenerate },
+                    );
                 }
             }
             sff::ObjectKind::Triangles(ts) => {
@@ -210,16 +207,22 @@ impl Context<'_> {
                     }
                 }
                 if degenerate > 0 {
-                    self.warn(format!(
-                        "{}: warning: {degenerate} degenerate triangle(s) skipped",
-                        o.location
-                    ));
+                    self.warn(
+                        &o.location,
+                        BuildWarningKind::DegenerateTriangles { count: degenerate },
+                    );
                 }
             }
             sff::ObjectKind::Text(runs) => {
                 let m = self.material(o, o.surface)?;
                 for run in runs {
-                    self.text_run(o, run, m, xf, &mut out)?;
+                    self.text_run(run, m, xf, &mut out).map_err(|source| {
+                        RenderError::SceneText {
+                            location: run.location.clone(),
+                            string: run.string.clone(),
+                            source: Box::new(source),
+                        }
+                    })?;
                 }
             }
             sff::ObjectKind::Csg { op, left, right } => {
@@ -263,23 +266,19 @@ impl Context<'_> {
         })
     }
 
+    /// The glyph prisms of one `AT` string.
     fn text_run(
         &mut self,
-        o: &sff::Object,
         run: &sff::TextRun,
         m: MaterialId,
         xf: Option<Affine>,
         out: &mut Vec<Box<dyn Shape>>,
-    ) -> Result<(), RenderError> {
-        let fail = |message: String| RenderError::Font {
-            location: format!("{}: ", run.location),
-            message: format!("text \"{}\": {message}", run.string),
-        };
-        let font = self.fonts.font(&run.font).map_err(fail)?;
+    ) -> Result<(), TextError> {
+        let font = self.fonts.font(&run.font)?;
         let encoding = if run.encoding.is_empty() {
             None
         } else {
-            Some(self.fonts.encoding(&run.encoding).map_err(fail)?)
+            Some(self.fonts.encoding(&run.encoding)?)
         };
         let settings = TextSettings {
             advance: run.orientation.advance,
@@ -294,12 +293,8 @@ impl Context<'_> {
             &settings,
             run.position,
             &run.items,
-        )
-        .map_err(fail)?;
+        )?;
         for g in layout.glyphs {
-            let figure = font
-                .figure(g.glyph)
-                .map_err(|e| fail(format!("glyph '{}': {e}", font.font.glyphs[g.glyph].name)))?;
             let mut pl = g.placement;
             if let Some(x) = xf {
                 pl.origin = x.point(pl.origin);
@@ -307,13 +302,112 @@ impl Context<'_> {
                 pl.y_axis = x.vector(pl.y_axis);
                 pl.z_axis = x.vector(pl.z_axis);
             }
-            let inst = prismtext_prism::PrismInstance::new(figure, pl)
-                .map_err(|e| fail(format!("glyph '{}': {e}", font.font.glyphs[g.glyph].name)))?;
-            out.push(Box::new(GlyphPrism::new(inst, m)));
+            out.push(Box::new(GlyphPrism::new(font.instance(g.glyph, pl)?, m)));
             self.report.glyph_instances += 1;
         }
-        let _ = DMat3::IDENTITY;
-        let _ = o;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use std::error::Error as _;
+    use std::path::Path;
+
+    use super::super::{build_world, BuildOptions};
+    use crate::error::{BuildWarningKind, ObjectError};
+    use crate::text::{FontLibrary, SearchPaths, TextError};
+    use crate::RenderError;
+
+    /// A scene around an Objects list body, whose first line is line 16.
+    fn scene(objects: &str) -> prismtext_scene::Scene {
+        let text = format!(
+            "View\n0 0 10\n0 0 0\n0 1 0\n30 30\nColors\n0 0 0\n0.1 0.1 0.1\nLights\n\
+             1 0 5 10 1 1 1\n\nSurfaces\n1 0.9 0.2 0.2 0.9 0.9 0.9 0 0 0 0 0 0 0 0\n\nObjects\n\
+             {objects}"
+        );
+        prismtext_scene::parse_scene(&text, Some(Path::new("s.sff")))
+            .unwrap()
+            .0
+    }
+
+    fn build(objects: &str) -> Result<crate::build::BuildReport, RenderError> {
+        let mut fonts = FontLibrary::new(SearchPaths::default());
+        build_world(&scene(objects), &mut fonts, &BuildOptions::default()).map(|(_, r)| r)
+    }
+
+    #[test]
+    fn a_missing_font_is_the_source_of_the_text_objects_error() {
+        let e = build(
+            "7 1 1 -\nSPACING 0 SCALE 1 1 1 ORIENTATION 1 0 0 0 1 0 0 0 1 \
+             FONT no-such-font.ppf ENCODING x.ppe\nAT 0 0 0 \"ab\"\n\n",
+        )
+        .expect_err("the font does not exist");
+        let RenderError::SceneText {
+            location,
+            string,
+            source,
+        } = &e
+        else {
+            panic!("{e:?}")
+        };
+        assert_eq!((location.line, location.column), (18, 1));
+        assert_eq!(location.file.to_str(), Some("s.sff"));
+        assert_eq!(string, "ab");
+        let TextError::FontNotFound { name, tried } = source.as_ref() else {
+            panic!("{source:?}")
+        };
+        assert_eq!(name, "no-such-font.ppf");
+        assert!(tried.iter().any(|p| p.ends_with("no-such-font.ppf")));
+        assert_eq!(e.to_string(), "s.sff:18:1: text \"ab\"");
+        let cause = e.source().expect("the font error is the source");
+        assert!(
+            cause
+                .to_string()
+                .starts_with("font file 'no-such-font.ppf' not found (looked for "),
+            "{cause}"
+        );
+    }
+
+    #[test]
+    fn a_projective_transform_names_its_object() {
+        // The sphere is on line 16, its transform's last row is not 0 0 0 w.
+        let e = build("1 1 1 0 0 0 1\n65 0 1 0 0 0 0 1 0 0 0 0 1 0 0 0 1 1\n\n")
+            .expect_err("a projective transform is refused");
+        let RenderError::Object { location, kind } = &e else {
+            panic!("{e:?}")
+        };
+        assert_eq!(*kind, ObjectError::BadTransform);
+        assert_eq!((location.line, location.column), (16, 1));
+        assert!(e
+            .to_string()
+            .starts_with("s.sff:16:1: the transform is singular"));
+        assert!(e.source().is_none());
+    }
+
+    #[test]
+    fn unimplemented_textures_warn_once_with_their_code() {
+        // Two spheres with a MARBLE texture (type 4): one warning, at the first texture.
+        let marble = "64 4 0 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n";
+        let report = build(&format!("1 1 1 0 0 0 1\n{marble}1 1 1 3 0 0 1\n{marble}\n")).unwrap();
+        assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
+        let w = &report.warnings[0];
+        assert_eq!(
+            w.kind,
+            BuildWarningKind::TextureNotImplemented {
+                name: "MARBLE",
+                code: 4
+            }
+        );
+        assert_eq!(
+            (w.kind.code(), w.kind.name()),
+            ("W0401", "texture-not-implemented")
+        );
+        assert_eq!(w.location.line, 17);
+        assert!(
+            w.to_string()
+                .starts_with("s.sff:17:1: warning: texture MARBLE (type 4)"),
+            "{w}"
+        );
     }
 }
