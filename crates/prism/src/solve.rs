@@ -170,7 +170,7 @@ mod tests {
     #[test]
     fn bracketed_root_agrees_with_bisection_on_random_cubics() {
         let mut unit = crate::test_support::uniform(0x9E37_79B9_7F4A_7C15);
-        let (mut checked, mut worst) = (0, 0.0f64);
+        let mut checked = 0;
         while checked < 100_000 {
             let h = [0; 4].map(|_| unit() * 2.0 - 1.0);
             let f = Cubic::from_bernstein(h);
@@ -204,11 +204,9 @@ mod tests {
                 let allowed = 1e-13 + 1e-15 / slope;
                 let err = (root - a).abs();
                 assert!(err <= allowed, "{h:?} on [{lo}, {hi}]: {root} vs {a}");
-                worst = worst.max(err / allowed);
                 checked += 1;
             }
         }
-        assert!(worst <= 1.0);
     }
 
     #[test]

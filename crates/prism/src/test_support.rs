@@ -2,37 +2,21 @@
 
 use std::path::PathBuf;
 
-/// The given fonts of the repository's `fonts/` that exist (none: the caller skips, visibly).
+/// The given fonts of the repository's `fonts/` (a panic when one is missing: the checkout is
+/// broken).
 pub(crate) fn shipped_fonts(names: &[&str]) -> Vec<PathBuf> {
-    let dir = std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../../fonts"));
-    let paths: Vec<_> = names
+    names
         .iter()
-        .map(|f| dir.join(f))
-        .filter(|p| p.exists())
-        .collect();
-    if paths.is_empty() {
-        eprintln!("SKIPPED: no shipped fonts in {}", dir.display());
-    }
-    paths
+        .map(|f| prismtext_testkit::repo_path(&format!("fonts/{f}")))
+        .collect()
 }
 
-/// Every `.ppf` of the legacy fonts in `../shared/rtrace/fonts`, sorted; empty (and a visible
-/// SKIPPED line) when the directory is absent.
+/// Every `.ppf` of the legacy fonts in `../shared/rtrace/fonts`, sorted; empty when that folder
+/// is absent, after a visible skip naming the running test (libtest names each test's thread
+/// after it), or a failure under `PRISMTEXT_REQUIRE_SHARED=1`.
 pub(crate) fn legacy_fonts() -> Vec<PathBuf> {
-    let dir = std::path::Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/rtrace/fonts"
-    ));
-    let Ok(entries) = std::fs::read_dir(dir) else {
-        eprintln!("SKIPPED: {} not found", dir.display());
-        return Vec::new();
-    };
-    let mut paths: Vec<_> = entries
-        .filter_map(|e| e.ok().map(|e| e.path()))
-        .filter(|p| p.extension().is_some_and(|x| x == "ppf"))
-        .collect();
-    paths.sort();
-    paths
+    let thread = std::thread::current();
+    prismtext_testkit::legacy_fonts(thread.name().unwrap_or("a unit test on legacy fonts"))
 }
 
 /// Uniform numbers in [0, 1) from a xorshift64 generator seeded with `seed` (non-zero).

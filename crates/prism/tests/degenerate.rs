@@ -14,15 +14,16 @@ use prismtext_ppf::{FillRule, Glyph, Segment};
 use prismtext_prism::{DVec3, Hit, PreparedFigure, PrismInstance, Ray};
 use proptest::prelude::*;
 
-/// Test glyphs: legacy fonts when present, else synthetic ones.
+/// Test glyphs: synthetic ones, the committed test fonts', and the legacy fonts' when
+/// `../shared` is there.
 fn glyphs() -> &'static Vec<Glyph> {
     static G: OnceLock<Vec<Glyph>> = OnceLock::new();
     G.get_or_init(|| {
         let mut v = vec![square_glyph(), ring_glyph()];
-        for name in TEST_FONTS {
-            if let Some(f) = legacy_font(name) {
-                v.extend(f.glyphs.into_iter().filter(|g| g.element_count() > 0));
-            }
+        let mut fonts = committed_fonts();
+        fonts.extend(legacy_fonts("degenerate rays on legacy fonts"));
+        for f in fonts {
+            v.extend(f.glyphs.into_iter().filter(|g| g.element_count() > 0));
         }
         v
     })

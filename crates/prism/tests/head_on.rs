@@ -1,5 +1,6 @@
-//! Test 1: head-on rays (along the extrusion) for every glyph of legacy fonts, against the
-//! independent subdivision oracle; points within 1e-9 em of the outline are excluded.
+//! Test 1: head-on rays (along the extrusion) for every glyph of the test fonts (each with its
+//! own fill rule), against the independent subdivision oracle; points within 1e-9 em of the
+//! outline are excluded.
 
 mod common;
 
@@ -10,8 +11,8 @@ use common::*;
 use kurbo::Point;
 use prismtext_ppf::FillRule;
 use prismtext_prism::{DVec3, HitPart, PreparedFigure, PrismInstance, Ray};
+use prismtext_testkit::assert_checked;
 
-const FONTS: [&str; 3] = ["aardvark.ppf", "avalon.ppf", "cupertin.ppf"];
 /// The oracle certifies a distance > EPS from the outline and abstains only within 3·EPS,
 /// so exactly a subset of the points within 1e-9 em of the outline is excluded.
 const EPS: f64 = 3e-10;
@@ -25,21 +26,24 @@ struct Tally {
     mismatches: u64,
 }
 
-fn run(grid: usize) -> Tally {
+fn run(fonts: &[TestFont], grid: usize) -> Tally {
     let mut tally = Tally::default();
-    for name in FONTS {
-        let Some(font) = legacy_font(name) else {
-            return tally;
-        };
+    for font in fonts {
         for glyph in &font.glyphs {
-            check_glyph(glyph, grid, &mut tally, name);
+            check_glyph(glyph, font.fill, grid, &mut tally, &font.name);
         }
     }
     tally
 }
 
-fn check_glyph(glyph: &prismtext_ppf::Glyph, grid: usize, tally: &mut Tally, font: &str) {
-    let fig = Arc::new(PreparedFigure::new(glyph, FillRule::EvenOdd).expect("figure"));
+fn check_glyph(
+    glyph: &prismtext_ppf::Glyph,
+    fill: FillRule,
+    grid: usize,
+    tally: &mut Tally,
+    font: &str,
+) {
+    let fig = Arc::new(PreparedFigure::new(glyph, fill).expect("figure"));
     let Some(b) = glyph.bounding_box() else {
         return;
     };
@@ -62,7 +66,7 @@ fn check_glyph(glyph: &prismtext_ppf::Glyph, grid: usize, tally: &mut Tally, fon
                     tally.excluded += 2;
                     continue;
                 }
-                Oracle::Winding(k) => k % 2 != 0,
+                Oracle::Winding(k) => fill.is_inside(k),
             };
             tally.checked += 2;
             tally.inside += 2 * expect as u64;
@@ -108,21 +112,39 @@ fn check_glyph(glyph: &prismtext_ppf::Glyph, grid: usize, tally: &mut Tally, fon
     }
 }
 
-#[test]
-fn head_on_rays_small_grid() {
-    let t = run(12);
-    println!("head-on (small): {t:?}");
+/// Checks a run's tally: no mismatch, at least `min_rays` rays, nearly all of them decided.
+fn check(t: &Tally, min_rays: usize) {
+    println!("head-on: {t:?}");
     assert_eq!(t.mismatches, 0, "{t:?}");
+    assert_checked(t.rays as usize, min_rays, "rays");
+    assert_checked(
+        t.checked as usize,
+        t.rays as usize * 9 / 10,
+        "oracle-decided rays",
+    );
 }
 
-/// The full run: >= 1,000,000 rays. `cargo test --release -p prismtext-prism --test head_on -- --ignored --nocapture`
+#[test]
+fn head_on_rays_small_grid() {
+    check(&run(&committed_fonts(), 12), 150_000);
+}
+
+#[test]
+fn head_on_rays_small_grid_legacy_fonts() {
+    let fonts = legacy_fonts("head_on_rays_small_grid_legacy_fonts");
+    if !fonts.is_empty() {
+        check(&run(&fonts, 12), 150_000);
+    }
+}
+
+/// The full run: >= 1,000,000 rays on the committed fonts, and as many on the legacy ones.
+/// `cargo test --release -p prismtext-prism --test head_on -- --ignored --nocapture`
 #[test]
 #[ignore]
 fn head_on_rays_million() {
-    let t = run(32);
-    println!("head-on (full): {t:?}");
-    if t.rays > 0 {
-        assert!(t.rays >= 1_000_000, "{t:?}");
+    check(&run(&committed_fonts(), 32), 1_000_000);
+    let fonts = legacy_fonts("head_on_rays_million (legacy fonts)");
+    if !fonts.is_empty() {
+        check(&run(&fonts, 32), 1_000_000);
     }
-    assert_eq!(t.mismatches, 0, "{t:?}");
 }

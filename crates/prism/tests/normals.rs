@@ -10,8 +10,9 @@ use std::sync::Arc;
 use common::oracle::{winding, Oracle};
 use common::*;
 use kurbo::{ParamCurve, Point};
-use prismtext_ppf::{FillRule, Segment};
+use prismtext_ppf::Segment;
 use prismtext_prism::{DVec3, HitPart, Placement, PreparedFigure, PrismInstance, Ray};
+use prismtext_testkit::assert_checked;
 
 fn placements() -> [Placement; 3] {
     [
@@ -30,17 +31,16 @@ fn placements() -> [Placement; 3] {
     ]
 }
 
-#[test]
-fn normals_are_unit_perpendicular_and_outward() {
+/// The checks on every third glyph of `fonts` (each with its own fill rule), at least
+/// `min_normals` normals, most of them with certified outward steps.
+fn check_normals(fonts: &[TestFont], min_normals: usize) {
     let mut rng = Rng(21);
-    let mut checked = 0u32;
-    let mut outward_checked = 0u32;
-    for name in TEST_FONTS {
-        let Some(font) = legacy_font(name) else {
-            return;
-        };
+    let mut checked = 0;
+    let mut outward_checked = 0;
+    for font in fonts {
+        let fill = font.fill;
         for glyph in font.glyphs.iter().step_by(3) {
-            let fig = Arc::new(PreparedFigure::new(glyph, FillRule::EvenOdd).unwrap());
+            let fig = Arc::new(PreparedFigure::new(glyph, fill).unwrap());
             for p in placements() {
                 let inst = PrismInstance::new(fig.clone(), p).unwrap();
                 let b = inst.bounds();
@@ -118,7 +118,7 @@ fn normals_are_unit_perpendicular_and_outward() {
                             match winding(glyph, Point::new(l.x, l.y), 1e-7) {
                                 Oracle::Near => None,
                                 Oracle::Winding(w) => {
-                                    Some(w % 2 != 0 && (0.0..=1.0).contains(&l.z))
+                                    Some(fill.is_inside(w) && (0.0..=1.0).contains(&l.z))
                                 }
                             }
                         };
@@ -132,5 +132,22 @@ fn normals_are_unit_perpendicular_and_outward() {
         }
     }
     println!("{checked} normals checked, {outward_checked} with certified outward steps");
-    assert!(checked == 0 || outward_checked * 2 > checked);
+    assert_checked(checked, min_normals, "normals");
+    assert!(
+        outward_checked * 2 > checked,
+        "{outward_checked} of {checked} certified outward"
+    );
+}
+
+#[test]
+fn normals_are_unit_perpendicular_and_outward() {
+    check_normals(&committed_fonts(), 5000);
+}
+
+#[test]
+fn normals_are_unit_perpendicular_and_outward_legacy_fonts() {
+    let fonts = legacy_fonts("normals_are_unit_perpendicular_and_outward_legacy_fonts");
+    if !fonts.is_empty() {
+        check_normals(&fonts, 5000);
+    }
 }

@@ -13,6 +13,7 @@ use kurbo::{Point, Vec2};
 use prismtext_ppf::{FillRule, Glyph};
 use prismtext_prism::reference::{self, PaperStats, RefCrossing};
 use prismtext_prism::{Hit, HitPart, Placement, PreparedFigure, PrismInstance, Ray};
+use prismtext_testkit::assert_checked;
 
 #[derive(Default, Debug)]
 struct Tally {
@@ -102,14 +103,12 @@ fn same(a: &[Hit], b: &[Hit]) -> bool {
         })
 }
 
-fn run(rays_per_glyph: usize, fill: FillRule, seed: u64) -> Tally {
+fn run(fonts: &[TestFont], rays_per_glyph: usize, fill: FillRule, seed: u64) -> Tally {
     let mut tally = Tally::default();
     let mut rng = Rng(seed);
     let placements: [Placement; 2] = [simple_placement(1.0, 0.4), oblique_placement()];
-    for name in TEST_FONTS {
-        let Some(font) = legacy_font(name) else {
-            return tally;
-        };
+    for font in fonts {
+        let name = &font.name;
         for glyph in &font.glyphs {
             let Some(b) = glyph.bounding_box() else {
                 continue;
@@ -158,26 +157,48 @@ fn kurbo_local(rng: &mut Rng, b: kurbo::Rect) -> prismtext_prism::DVec3 {
     )
 }
 
-#[test]
-fn random_rays_match_reference_even_odd() {
-    let t = run(8, FillRule::EvenOdd, 1);
+/// Checks a run's tally: no mismatch, at least `min_rays` rays, all but a few compared (the
+/// rest ill-conditioned for the reference).
+fn check(t: &Tally, min_rays: usize) {
     println!("{t:?}");
     assert_eq!(t.mismatches, 0, "{t:?}");
-    assert!(t.rays == 0 || t.ill_conditioned * 20 < t.rays, "{t:?}");
+    assert_checked(t.rays as usize, min_rays, "rays");
+    assert!(t.ill_conditioned * 20 < t.rays, "{t:?}");
+}
+
+#[test]
+fn random_rays_match_reference_even_odd() {
+    check(&run(&committed_fonts(), 8, FillRule::EvenOdd, 1), 8000);
+}
+
+#[test]
+fn random_rays_match_reference_even_odd_legacy_fonts() {
+    let fonts = legacy_fonts("random_rays_match_reference_even_odd_legacy_fonts");
+    if !fonts.is_empty() {
+        check(&run(&fonts, 8, FillRule::EvenOdd, 1), 8000);
+    }
 }
 
 #[test]
 fn random_rays_match_reference_non_zero() {
-    let t = run(4, FillRule::NonZero, 2);
-    println!("{t:?}");
-    assert_eq!(t.mismatches, 0, "{t:?}");
+    check(&run(&committed_fonts(), 4, FillRule::NonZero, 2), 4000);
+}
+
+#[test]
+fn random_rays_match_reference_non_zero_legacy_fonts() {
+    let fonts = legacy_fonts("random_rays_match_reference_non_zero_legacy_fonts");
+    if !fonts.is_empty() {
+        check(&run(&fonts, 4, FillRule::NonZero, 2), 4000);
+    }
 }
 
 /// `cargo test --release -p prismtext-prism --test random_vs_reference -- --ignored --nocapture`
 #[test]
 #[ignore]
 fn random_rays_match_reference_many() {
-    let t = run(200, FillRule::EvenOdd, 3);
-    println!("{t:?}");
-    assert_eq!(t.mismatches, 0, "{t:?}");
+    let mut fonts = committed_fonts();
+    fonts.extend(legacy_fonts(
+        "random_rays_match_reference_many (legacy fonts)",
+    ));
+    check(&run(&fonts, 200, FillRule::EvenOdd, 3), 200_000);
 }

@@ -8,6 +8,7 @@ use std::sync::Arc;
 use common::*;
 use prismtext_ppf::FillRule;
 use prismtext_prism::{Placement, PreparedFigure, PrismInstance, Ray};
+use prismtext_testkit::assert_checked;
 
 fn scaled(s: f64) -> Placement {
     let p = oblique_placement();
@@ -19,14 +20,12 @@ fn scaled(s: f64) -> Placement {
     }
 }
 
-#[test]
-fn crossings_do_not_depend_on_scale() {
+/// The comparison on every fifth glyph of `fonts`, at least `min_rays` scaled rays.
+fn check_scales(fonts: &[TestFont], min_rays: usize) {
     let mut rng = Rng(31);
-    let mut compared = 0u32;
-    for name in TEST_FONTS {
-        let Some(font) = legacy_font(name) else {
-            return;
-        };
+    let mut compared = 0;
+    for font in fonts {
+        let name = &font.name;
         for glyph in font.glyphs.iter().step_by(5) {
             let fig = Arc::new(PreparedFigure::new(glyph, FillRule::NonZero).unwrap());
             let unit = PrismInstance::new(fig.clone(), scaled(1.0)).unwrap();
@@ -70,4 +69,18 @@ fn crossings_do_not_depend_on_scale() {
         }
     }
     println!("{compared} scaled rays compared");
+    assert_checked(compared, min_rays, "scaled rays");
+}
+
+#[test]
+fn crossings_do_not_depend_on_scale() {
+    check_scales(&committed_fonts(), 2000);
+}
+
+#[test]
+fn crossings_do_not_depend_on_scale_legacy_fonts() {
+    let fonts = legacy_fonts("crossings_do_not_depend_on_scale_legacy_fonts");
+    if !fonts.is_empty() {
+        check_scales(&fonts, 2000);
+    }
 }

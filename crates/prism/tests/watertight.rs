@@ -13,6 +13,7 @@ use prismtext_ppf::{FillRule, Glyph};
 use prismtext_prism::{
     Aabb, DVec3, FastStats, Hit, HitPart, Placement, PreparedFigure, PrismInstance, Ray,
 };
+use prismtext_testkit::assert_checked;
 
 /// The inside state on the open stretch between consecutive crossings agrees with the oracle
 /// (sampled where the oracle can decide). Returns the number of decided samples.
@@ -97,13 +98,11 @@ fn for_each_instance(
     }
 }
 
-fn run(rays_per_glyph: usize, fill: FillRule, seed: u64) -> (u64, u64) {
+/// The checks of [`run_font`] on every glyph of `fonts`: the rays and oracle-decided states.
+fn run(fonts: &[TestFont], rays_per_glyph: usize, fill: FillRule, seed: u64) -> (usize, usize) {
     let mut totals = (0, 0);
-    for name in TEST_FONTS {
-        let Some(font) = legacy_font(name) else {
-            return totals;
-        };
-        let (r, d) = run_font(name, &font.glyphs, rays_per_glyph, fill, seed);
+    for font in fonts {
+        let (r, d) = run_font(&font.name, &font.glyphs, rays_per_glyph, fill, seed);
         totals = (totals.0 + r, totals.1 + d);
     }
     totals
@@ -116,10 +115,10 @@ fn run_font(
     rays_per_glyph: usize,
     fill: FillRule,
     seed: u64,
-) -> (u64, u64) {
+) -> (usize, usize) {
     let mut rng = Rng(seed);
-    let mut rays = 0u64;
-    let mut decided = 0u64;
+    let mut rays = 0;
+    let mut decided = 0;
     for_each_instance(glyphs, fill, |glyph, inst, p, b| {
         for k in 0..rays_per_glyph {
             let target = rng.point_in(&b);
@@ -131,7 +130,7 @@ fn run_font(
             let ray = Ray::new(target, dir);
             rays += 1;
             let (all, n) = checked_crossings(name, inst, glyph, &ray);
-            decided += n as u64;
+            decided += n as usize;
             // Same crossings when the range starts at the origin.
             let mut fwd = Vec::new();
             inst.intersect_all(&ray, 0.0, f64::INFINITY, &mut fwd);
@@ -194,9 +193,9 @@ fn run_font(
 
 /// Rays leaving a side wall (as shadow and secondary rays do, from a point on the outline):
 /// the same checks, and the count of rays whose start winding came from the stretch's end.
-fn from_the_walls(glyphs: &[Glyph], fill: FillRule, seed: u64) -> (u64, u64) {
+fn from_the_walls(glyphs: &[Glyph], fill: FillRule, seed: u64) -> (usize, usize) {
     let mut rng = Rng(seed);
-    let (mut rays, mut stats) = (0u64, FastStats::default());
+    let (mut rays, mut stats) = (0, FastStats::default());
     for_each_instance(glyphs, fill, |glyph, inst, _, b| {
         for _ in 0..4 {
             let target = rng.point_in(&b);
@@ -228,62 +227,89 @@ fn from_the_walls(glyphs: &[Glyph], fill: FillRule, seed: u64) -> (u64, u64) {
             }
         }
     });
-    (rays, stats.rays_grid_winding_at_end)
+    (rays, stats.rays_grid_winding_at_end as usize)
+}
+
+/// The wall checks of [`from_the_walls`] on a font: at least 1000 rays, a quarter of them with
+/// the start winding from the stretch's end.
+fn check_walls(name: &str, glyphs: &[Glyph], fill: FillRule, seed: u64) {
+    let (rays, at_end) = from_the_walls(glyphs, fill, seed);
+    assert_checked(rays, 1000, "rays from the walls");
+    assert!(
+        at_end > rays / 4,
+        "{rays} rays, {at_end} from the stretch's end"
+    );
+    println!(
+        "{name}: {rays} rays from the walls, {at_end} with the winding from the stretch's end"
+    );
 }
 
 #[test]
 fn rays_leaving_the_walls_of_a_shipped_font() {
     let font = shipped_font("DejaVuSansMono.ppf");
-    let (rays, at_end) = from_the_walls(&font.glyphs, FillRule::NonZero, 15);
-    assert!(
-        rays > 1000 && at_end > rays / 4,
-        "{rays} rays, {at_end} from the stretch's end"
-    );
-    println!("{rays} rays from the walls, {at_end} with the winding from the stretch's end");
+    check_walls("DejaVuSansMono.ppf", &font.glyphs, FillRule::NonZero, 15);
 }
 
 #[test]
 fn rays_leaving_the_walls_of_legacy_fonts() {
-    for name in TEST_FONTS {
-        let Some(font) = legacy_font(name) else {
-            return;
-        };
-        let (rays, at_end) = from_the_walls(&font.glyphs, FillRule::EvenOdd, 16);
-        println!(
-            "{name}: {rays} rays from the walls, {at_end} with the winding from the stretch's end"
-        );
+    for font in legacy_fonts("rays_leaving_the_walls_of_legacy_fonts") {
+        check_walls(&font.name, &font.glyphs, FillRule::EvenOdd, 16);
     }
 }
 
 /// Converted TrueType glyphs: clockwise outlines (winding -1 inside), non-zero fill, with
-/// overlapping contours; every glyph of a shipped font (no shared folder needed).
+/// overlapping contours; every glyph of a shipped font.
 #[test]
 fn watertight_shipped_truetype_font() {
     let font = shipped_font("DejaVuSansMono.ppf");
     let (rays, decided) = run_font("DejaVuSansMono", &font.glyphs, 2, FillRule::NonZero, 14);
-    assert!(
-        rays > 1000 && decided > 1000,
-        "{rays} rays, {decided} decided"
-    );
+    report(rays, 2000, decided);
+}
+
+/// Prints and checks the counts of a run: at least `min_rays` rays, and oracle-decided states
+/// for most of them.
+fn report(rays: usize, min_rays: usize, decided: usize) {
+    assert_checked(rays, min_rays, "rays");
+    assert_checked(decided, rays, "oracle-decided states");
     println!("{rays} rays, {decided} oracle-decided states");
 }
 
 #[test]
 fn watertight_even_odd() {
-    let (rays, decided) = run(3, FillRule::EvenOdd, 11);
-    println!("{rays} rays, {decided} oracle-decided states");
+    let (rays, decided) = run(&committed_fonts(), 3, FillRule::EvenOdd, 11);
+    report(rays, 5000, decided);
+}
+
+#[test]
+fn watertight_even_odd_legacy_fonts() {
+    let fonts = legacy_fonts("watertight_even_odd_legacy_fonts");
+    if !fonts.is_empty() {
+        let (rays, decided) = run(&fonts, 3, FillRule::EvenOdd, 11);
+        report(rays, 5000, decided);
+    }
 }
 
 #[test]
 fn watertight_non_zero() {
-    let (rays, decided) = run(2, FillRule::NonZero, 12);
-    println!("{rays} rays, {decided} oracle-decided states");
+    let (rays, decided) = run(&committed_fonts(), 2, FillRule::NonZero, 12);
+    report(rays, 3000, decided);
+}
+
+#[test]
+fn watertight_non_zero_legacy_fonts() {
+    let fonts = legacy_fonts("watertight_non_zero_legacy_fonts");
+    if !fonts.is_empty() {
+        let (rays, decided) = run(&fonts, 2, FillRule::NonZero, 12);
+        report(rays, 3000, decided);
+    }
 }
 
 /// `cargo test --release -p prismtext-prism --test watertight -- --ignored --nocapture`
 #[test]
 #[ignore]
 fn watertight_many() {
-    let (rays, decided) = run(60, FillRule::EvenOdd, 13);
-    println!("{rays} rays, {decided} oracle-decided states");
+    let mut fonts = committed_fonts();
+    fonts.extend(legacy_fonts("watertight_many (legacy fonts)"));
+    let (rays, decided) = run(&fonts, 60, FillRule::EvenOdd, 13);
+    report(rays, 100_000, decided);
 }

@@ -409,16 +409,14 @@ mod tests {
     #[test]
     fn bins_find_the_crossings_of_the_line_method_on_shipped_fonts() {
         let paths = crate::test_support::shipped_fonts(&["NimbusRoman-Regular.ppf", "Musica.ppf"]);
-        if !paths.is_empty() {
-            assert!(check_fonts(&paths, 40) > 10_000);
-        }
+        prismtext_testkit::assert_checked(check_fonts(&paths, 40), 10_000, "lines");
     }
 
     #[test]
     fn bins_find_the_crossings_of_the_line_method_on_legacy_fonts() {
         let paths = crate::test_support::legacy_fonts();
         if !paths.is_empty() {
-            assert!(check_fonts(&paths, 40) > 10_000);
+            prismtext_testkit::assert_checked(check_fonts(&paths, 40), 10_000, "lines");
         }
     }
 }

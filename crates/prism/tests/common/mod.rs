@@ -9,31 +9,69 @@ use kurbo::Point;
 use prismtext_ppf::{Contour, Element, FillRule, Font, Glyph};
 use prismtext_prism::{DVec3, Placement, PreparedFigure, PrismInstance};
 
-/// Path of a legacy font in the shared folder.
-pub fn shared_font_path(name: &str) -> std::path::PathBuf {
-    std::path::PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/rtrace/fonts/"
-    ))
-    .join(name)
+/// A font the tests run on: its file name (for messages), its glyphs (all, or a subset) and
+/// its own fill rule.
+pub struct TestFont {
+    pub name: String,
+    pub glyphs: Vec<Glyph>,
+    pub fill: FillRule,
 }
 
-/// Loads a legacy font, or prints SKIPPED and returns None when the shared folder is absent.
-pub fn legacy_font(name: &str) -> Option<Font> {
-    let path = shared_font_path(name);
-    let Ok(text) = std::fs::read_to_string(&path) else {
-        println!("SKIPPED: {} not found", path.display());
-        return None;
+impl TestFont {
+    fn new(path: &std::path::Path, glyph_step: usize) -> Self {
+        let font =
+            prismtext_ppf::read_ppf(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+        let name = path.file_name().unwrap().to_string_lossy().into_owned();
+        TestFont {
+            name,
+            glyphs: font.glyphs.into_iter().step_by(glyph_step).collect(),
+            fill: font.info.fill_rule,
+        }
+    }
+}
+
+/// The committed fonts the correctness tests run on, as many glyphs as the three legacy fonts
+/// hold together (about 640): every glyph of a Type 1 font (NimbusRoman) and of a CFF font with
+/// intricate outlines (Musica), and a TrueType font (every fourth glyph of DejaVuSerif), all
+/// non-zero with overlapping contours.
+pub fn committed_fonts() -> Vec<TestFont> {
+    [
+        ("NimbusRoman-Regular.ppf", 1),
+        ("Musica.ppf", 1),
+        ("DejaVuSerif.ppf", 4),
+    ]
+    .iter()
+    .map(|&(file, step)| {
+        TestFont::new(
+            &prismtext_testkit::repo_path(&format!("fonts/{file}")),
+            step,
+        )
+    })
+    .collect()
+}
+
+/// The legacy RTrace fonts the tests run on ([`LEGACY_FONTS`], even-odd), every glyph; none
+/// (after a visible skip, or a failure under `PRISMTEXT_REQUIRE_SHARED=1`) without `../shared`.
+pub fn legacy_fonts(what: &str) -> Vec<TestFont> {
+    let Some(dir) = prismtext_testkit::shared_path("rtrace/fonts", what) else {
+        return Vec::new();
     };
-    Some(prismtext_ppf::parse_ppf(&text).expect("legacy font parses"))
+    LEGACY_FONTS
+        .iter()
+        .map(|file| TestFont::new(&dir.join(file), 1))
+        .collect()
 }
 
-/// Loads a font shipped with the project (`fonts/`, converted TrueType: clockwise outlines,
-/// winding -1 inside, non-zero fill).
+/// Loads a committed font (`fonts/`, converted TrueType: clockwise outlines, winding -1
+/// inside, non-zero fill).
 pub fn shipped_font(name: &str) -> Font {
-    let path =
-        std::path::PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../fonts/")).join(name);
+    let path = prismtext_testkit::repo_path(&format!("fonts/{name}"));
     prismtext_ppf::read_ppf(&path).expect("shipped font parses")
+}
+
+/// The number of glyphs of `fonts`.
+pub fn glyph_count(fonts: &[TestFont]) -> usize {
+    fonts.iter().map(|f| f.glyphs.len()).sum()
 }
 
 /// A polygon contour.
@@ -161,8 +199,8 @@ impl Rng {
     }
 }
 
-/// Legacy fonts used by the tests (any that exist).
-pub const TEST_FONTS: [&str; 3] = ["aardvark.ppf", "avalon.ppf", "cupertin.ppf"];
+/// The legacy fonts of `../shared/rtrace/fonts` the tests run on.
+pub const LEGACY_FONTS: [&str; 3] = ["aardvark.ppf", "avalon.ppf", "cupertin.ppf"];
 
 /// Checks that hits alternate enter/leave and pair up (first enters, last leaves), in
 /// increasing t. Returns a description of the first violation.
