@@ -80,14 +80,12 @@ fn fitting_to_a_font_leaves_out_what_it_lacks() {
 
 #[test]
 fn ascii_is_the_original_file() {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/rtrace/fonts/ascii.ppe"
-    );
-    let Ok(text) = std::fs::read_to_string(path) else {
-        eprintln!("SKIPPED: {path} is absent");
+    let Some(path) =
+        prismtext_testkit::shared_path("rtrace/fonts/ascii.ppe", "ascii_is_the_original_file")
+    else {
         return;
     };
+    let text = std::fs::read_to_string(&path).unwrap();
     let original = prismtext_ppf::parse_ppe(&text).unwrap();
     let (ours, _) = generate(EncodingKind::Ascii, None).unwrap();
     assert_eq!(ours, original);

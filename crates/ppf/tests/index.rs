@@ -1,9 +1,9 @@
 //! The index reader ([`index_ppf`] and [`parse_outline`]) against the full parser: the same
 //! font for every shipped and legacy font, the same errors at the same places, and on mutated
 //! fonts never a font the full parser would refuse. (Legacy fonts skip visibly when
-//! `../shared/rtrace` is absent.)
+//! `../shared/rtrace` is absent, and fail under `PRISMTEXT_REQUIRE_SHARED=1`.)
 
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use prismtext_ppf::{index_ppf, parse_outline, parse_ppf, Font, ParseError};
 use proptest::prelude::*;
@@ -17,16 +17,6 @@ fn via_index(text: &str) -> Result<Font, Box<ParseError>> {
         g.contours = parse_outline(text, at, &g.name)?;
     }
     Ok(font)
-}
-
-fn ppf_files(dir: &Path) -> Vec<PathBuf> {
-    let mut v: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "ppf"))
-        .collect();
-    v.sort();
-    v
 }
 
 fn assert_same_font(path: &Path) {
@@ -44,8 +34,7 @@ fn assert_same_font(path: &Path) {
 
 #[test]
 fn shipped_fonts_read_the_same_through_the_index() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fonts");
-    let files = ppf_files(&dir);
+    let files = prismtext_testkit::shipped_fonts();
     assert!(files.len() >= 6, "the shipped fonts");
     for f in files {
         assert_same_font(&f);
@@ -54,15 +43,13 @@ fn shipped_fonts_read_the_same_through_the_index() {
 
 #[test]
 fn legacy_fonts_read_the_same_through_the_index() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/rtrace/fonts");
-    if !dir.is_dir() {
-        eprintln!(
-            "SKIPPED: {} not found (no ../shared beside the project)",
-            dir.display()
-        );
+    let Some(dir) = prismtext_testkit::shared_path(
+        "rtrace/fonts",
+        "legacy_fonts_read_the_same_through_the_index",
+    ) else {
         return;
-    }
-    let files = ppf_files(&dir);
+    };
+    let files = prismtext_testkit::files_with_extension(&dir, "ppf");
     assert_eq!(files.len(), 13, "the 13 legacy fonts");
     for f in files {
         assert_same_font(&f);

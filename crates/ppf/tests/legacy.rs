@@ -1,42 +1,15 @@
 //! Every legacy font and encoding shipped with RTrace 8.4.2 parses and round-trips exactly.
-//! Skips (visibly) when `../shared/rtrace` is absent.
-
-use std::path::PathBuf;
+//! Skips visibly when `../shared/rtrace` is absent (fails under `PRISMTEXT_REQUIRE_SHARED=1`).
 
 use prismtext_ppf::{parse_ppe, parse_ppf, write_ppe, write_ppf};
-
-fn legacy_dir() -> Option<PathBuf> {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../../shared/rtrace/fonts");
-    if dir.is_dir() {
-        Some(dir)
-    } else {
-        eprintln!(
-            "SKIPPED: {} not found (no ../shared beside the project)",
-            dir.display()
-        );
-        None
-    }
-}
-
-fn files(ext: &str) -> Vec<PathBuf> {
-    let Some(dir) = legacy_dir() else {
-        return Vec::new();
-    };
-    let mut v: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == ext))
-        .collect();
-    v.sort();
-    v
-}
+use prismtext_testkit::{files_with_extension, shared_path};
 
 #[test]
 fn all_legacy_fonts_parse_and_round_trip() {
-    let fonts = files("ppf");
-    if legacy_dir().is_none() {
+    let Some(dir) = shared_path("rtrace/fonts", "all_legacy_fonts_parse_and_round_trip") else {
         return;
-    }
+    };
+    let fonts = files_with_extension(&dir, "ppf");
     assert_eq!(fonts.len(), 13, "the 13 legacy fonts");
     for path in fonts {
         let text = std::fs::read_to_string(&path).unwrap();
@@ -54,10 +27,10 @@ fn all_legacy_fonts_parse_and_round_trip() {
 
 #[test]
 fn legacy_encodings_parse_and_round_trip() {
-    let encs = files("ppe");
-    if legacy_dir().is_none() {
+    let Some(dir) = shared_path("rtrace/fonts", "legacy_encodings_parse_and_round_trip") else {
         return;
-    }
+    };
+    let encs = files_with_extension(&dir, "ppe");
     assert_eq!(encs.len(), 2);
     for path in encs {
         let text = std::fs::read_to_string(&path).unwrap();

@@ -8,7 +8,6 @@ use prismtext_render::text::{FontLibrary, SearchPaths};
 use prismtext_render::{render, RenderOptions};
 
 fn scenes() -> Vec<PathBuf> {
-    let root = PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
     let mut v: Vec<PathBuf> = [
         "example1.sff",
         "example2.sff",
@@ -16,16 +15,13 @@ fn scenes() -> Vec<PathBuf> {
         "benchmark.sff",
     ]
     .iter()
-    .map(|s| root.join("scenes").join(s))
+    .map(|s| prismtext_testkit::repo_path(&format!("scenes/{s}")))
     .collect();
-    let rtrace = root.join("../shared/rtrace/scenes");
     for s in ["demo.sff", "logo.sff"] {
-        let p = rtrace.join(s);
-        if p.exists() {
-            v.push(p);
-        } else {
-            eprintln!("SKIPPED: {} not found", p.display());
-        }
+        v.extend(prismtext_testkit::shared_path(
+            &format!("rtrace/scenes/{s}"),
+            "light_buffers_change_nothing_in_the_picture (RTrace scenes)",
+        ));
     }
     v
 }

@@ -204,21 +204,35 @@ fn overlapping_contours_follow_the_fill_rule() {
     }
 }
 
-#[test]
-fn legacy_font_glyphs_mask_is_exact() {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../../shared/rtrace/fonts");
-    let path = std::path::Path::new(dir).join("avalon.ppf");
-    if !path.exists() {
-        println!("SKIPPED: {} not found", path.display());
-        return;
-    }
-    let font = prismtext_ppf::read_ppf(&path).expect("legacy font");
+/// The mask check on the named glyphs of the font at `path` under its own fill rule: the
+/// pixels checked, at least 50,000.
+fn check_font_glyphs(path: &std::path::Path, names: &[&str]) {
+    let font = prismtext_ppf::read_ppf(path).expect("font");
     let mut total = 0;
-    for name in ["at", "A", "g", "B", "ampersand", "percent"] {
+    for name in names {
         let g = font.glyph(name).expect("glyph");
-        let (checked, band) = check_glyph(g, FillRule::EvenOdd, 128);
+        let (checked, band) = check_glyph(g, font.info.fill_rule, 128);
         println!("{name}: {checked} pixels checked, {band} in the outline band");
         total += checked;
     }
-    assert!(total > 50_000);
+    prismtext_testkit::assert_checked(total, 50_000, "pixels");
+}
+
+#[test]
+fn committed_font_glyphs_mask_is_exact() {
+    check_font_glyphs(
+        &prismtext_testkit::repo_path("fonts/NimbusRoman-Regular.ppf"),
+        &["at", "A", "g", "B", "ampersand", "percent"],
+    );
+}
+
+#[test]
+fn legacy_font_glyphs_mask_is_exact() {
+    let Some(path) = prismtext_testkit::shared_path(
+        "rtrace/fonts/avalon.ppf",
+        "legacy_font_glyphs_mask_is_exact",
+    ) else {
+        return;
+    };
+    check_font_glyphs(&path, &["at", "A", "g", "B", "ampersand", "percent"]);
 }

@@ -22,8 +22,22 @@ fn centre_hit(objects: &str) -> bool {
     world.root.intersect(&ray, 0.0, f64::INFINITY).is_some()
 }
 
+/// A text object: the stem of an 'I' of the committed default font, scaled by 3, across the
+/// centre (the stem spans x in [0.098, 0.197] em, y in [0, 0.729] em).
+fn text_object() -> String {
+    let font = prismtext_testkit::repo_path("fonts/DejaVuSans.ppf");
+    let encoding = prismtext_testkit::repo_path("encodings/ascii.ppe");
+    format!(
+        "7 1 1 -\nSPACING 0\nSCALE 3 3 3\nORIENTATION 1 0 0 0 1 0 0 0 1\nFONT {}\nENCODING {}\n\
+         AT -0.44 -1 0 \"I\"\n",
+        font.display(),
+        encoding.display()
+    )
+}
+
 #[test]
 fn every_primitive_is_hit_through_the_centre() {
+    let text = text_object();
     let cases = [
         ("sphere", "1 1 1 0 0 0 1"),
         ("box", "2 1 1 0 0 0 1 0.5 0.5"),
@@ -42,6 +56,7 @@ fn every_primitive_is_hit_through_the_centre() {
              -1 -1 0\n-0.33 -1 0.2\n0.33 -1 0.2\n1 -1 0\n1 -0.33 0.2\n1 0.33 0.2\n\
              1 1 0\n0.33 1 0.2\n-0.33 1 0.2\n-1 1 0\n-1 0.33 0.2\n-1 -0.33 0.2\n",
         ),
+        ("text", &text),
     ];
     for (name, obj) in cases {
         assert!(centre_hit(obj), "{name} is missed");

@@ -20,19 +20,17 @@ const M: MaterialId = MaterialId(0);
 /// The paper's 'D' (lines and cubics, a counter made of one closed cubic).
 const PAPER_D: &str = "/D\n2\n4\nl 0 0\nl 0 23\nc 8 23 25 21 23 0\nl 8 0\n1\nc 6 15 4 -6 23 17\n";
 
-/// Glyphs of the shipped default font (None when fonts/ is absent).
-fn shipped_figures() -> &'static Option<Vec<Arc<PreparedFigure>>> {
-    static F: std::sync::OnceLock<Option<Vec<Arc<PreparedFigure>>>> = std::sync::OnceLock::new();
+/// Glyphs of the shipped default font.
+fn shipped_figures() -> &'static [Arc<PreparedFigure>] {
+    static F: std::sync::OnceLock<Vec<Arc<PreparedFigure>>> = std::sync::OnceLock::new();
     F.get_or_init(|| {
-        let p = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fonts/DejaVuSans.ppf");
-        let font = prismtext_ppf::read_ppf(std::path::Path::new(p)).ok()?;
-        Some(
-            ["at", "g", "B", "m", "ampersand", "e", "S", "percent"]
-                .iter()
-                .filter_map(|n| font.glyph(n))
-                .map(|g| Arc::new(PreparedFigure::new(g, font.info.fill_rule).unwrap()))
-                .collect(),
-        )
+        let font = prismtext_ppf::read_ppf(&prismtext_testkit::repo_path("fonts/DejaVuSans.ppf"))
+            .expect("the default font parses");
+        ["at", "g", "B", "m", "ampersand", "e", "S", "percent"]
+            .iter()
+            .map(|n| font.glyph(n).unwrap_or_else(|| panic!("no glyph {n}")))
+            .map(|g| Arc::new(PreparedFigure::new(g, font.info.fill_rule).unwrap()))
+            .collect()
     })
 }
 
@@ -216,18 +214,19 @@ proptest! {
         // The first hit of a ray with a glyph prism must be where a fine march along the ray
         // first finds a point inside (contains() is the 2D point-in-figure test, independent
         // of the crossing search). Catches missed hits (holes in shadows) and early ones.
-        let s: Box<dyn Shape> = match shipped_figures() {
-            Some(figs) if which < figs.len() => {
-                // A shipped glyph (em units, about 0.7 tall), scaled to about 1 unit.
+        // One of the eight shipped glyphs (em units, about 0.7 tall, scaled to about 1 unit),
+        // or the paper's 'D'.
+        let s: Box<dyn Shape> = match shipped_figures().get(which) {
+            Some(fig) => {
                 let pl = Placement {
                     origin: xf.point(DVec3::new(-0.5, -0.5, 0.0)),
                     x_axis: xf.vector(DVec3::X * 1.3),
                     y_axis: xf.vector(DVec3::Y * 1.3),
                     z_axis: xf.vector(DVec3::Z * 0.4),
                 };
-                Box::new(GlyphPrism::new(PrismInstance::new(figs[which].clone(), pl).unwrap(), M))
+                Box::new(GlyphPrism::new(PrismInstance::new(fig.clone(), pl).unwrap(), M))
             }
-            _ => shape(5, xf),
+            None => shape(5, xf),
         };
         let ray = probe(&xf, from, at);
         let hit = s.intersect(&ray, 0.0, f64::INFINITY).map(|h| h.t);

@@ -216,14 +216,12 @@ fn crlf_files_read_like_lf_files() {
 
 #[test]
 fn crlf_shared_demo_scene() {
-    let p = std::path::Path::new(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/rtrace/scenes/demo.sff"
-    ));
-    let Ok(text) = std::fs::read_to_string(p) else {
-        println!("SKIPPED: {} is absent", p.display());
+    let Some(p) =
+        prismtext_testkit::shared_path("rtrace/scenes/demo.sff", "crlf_shared_demo_scene")
+    else {
         return;
     };
+    let text = std::fs::read_to_string(p).unwrap();
     let (a, _) = parse(&text).unwrap();
     let (b, _) = parse(&text.replace('\n', "\r\n")).unwrap();
     assert_eq!(a, b);

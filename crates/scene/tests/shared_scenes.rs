@@ -6,23 +6,14 @@ use std::path::PathBuf;
 
 use prismtext_scene::*;
 
-fn shared(name: &str) -> Option<PathBuf> {
-    let p = PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../../shared/rtrace/scenes"
-    ))
-    .join(name);
-    if p.exists() {
-        Some(p)
-    } else {
-        println!("SKIPPED: {} is absent", p.display());
-        None
-    }
+/// An RTrace scene of `../shared/rtrace/scenes`, for the test `what`.
+fn shared(name: &str, what: &str) -> Option<PathBuf> {
+    prismtext_testkit::shared_path(&format!("rtrace/scenes/{name}"), what)
 }
 
 #[test]
 fn demo_scene() {
-    let Some(path) = shared("demo.sff") else {
+    let Some(path) = shared("demo.sff", "demo_scene") else {
         return;
     };
     let (scene, warnings) = read_scene(&path).unwrap();
@@ -113,7 +104,7 @@ fn demo_scene() {
 
 #[test]
 fn logo_scene() {
-    let Some(path) = shared("logo.sff") else {
+    let Some(path) = shared("logo.sff", "logo_scene") else {
         return;
     };
     let (scene, warnings) = read_scene(&path).unwrap();
