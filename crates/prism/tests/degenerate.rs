@@ -5,7 +5,7 @@
 
 mod common;
 
-use std::sync::{Arc, OnceLock};
+use std::sync::Arc;
 
 use common::oracle::{winding, Oracle};
 use common::*;
@@ -13,20 +13,15 @@ use kurbo::{ParamCurve, ParamCurveExtrema, Point};
 use prismtext_ppf::{FillRule, Glyph, Segment};
 use prismtext_prism::{DVec3, Hit, PreparedFigure, PrismInstance, Ray};
 use proptest::prelude::*;
+use proptest::test_runner::TestRunner;
 
-/// Test glyphs: synthetic ones, the committed test fonts', and the legacy fonts' when
-/// `../shared` is there.
-fn glyphs() -> &'static Vec<Glyph> {
-    static G: OnceLock<Vec<Glyph>> = OnceLock::new();
-    G.get_or_init(|| {
-        let mut v = vec![square_glyph(), ring_glyph()];
-        let mut fonts = committed_fonts();
-        fonts.extend(legacy_fonts("degenerate rays on legacy fonts"));
-        for f in fonts {
-            v.extend(f.glyphs.into_iter().filter(|g| g.element_count() > 0));
-        }
-        v
-    })
+/// The synthetic test glyphs and those of `fonts` (outlines only).
+fn glyphs(fonts: Vec<TestFont>) -> Vec<Glyph> {
+    let mut v = vec![square_glyph(), ring_glyph()];
+    for f in fonts {
+        v.extend(f.glyphs.into_iter().filter(|g| g.element_count() > 0));
+    }
+    v
 }
 
 /// A special point and direction (local 2D) on the outline of a glyph.
@@ -128,40 +123,99 @@ fn check(glyph: &Glyph, fill: FillRule, ray: Ray) -> Result<(), TestCaseError> {
     Ok(())
 }
 
-proptest! {
-    #![proptest_config(ProptestConfig { cases: 3000, ..ProptestConfig::default() })]
+/// Rays through outline features: a glyph, a feature (`pick`, `kind`, `angle`), a depth
+/// (`wsel`), a slope along the extrusion, a fill rule.
+type FeatureRay = (usize, usize, u8, f64, u8, f64, bool);
 
-    #[test]
-    fn degenerate_rays_through_outline_features(
-        gi in 0usize..10_000,
-        pick in 0usize..1000,
-        kind in 0u8..4,
-        angle in -3.2f64..3.2,
-        wsel in 0u8..6,
-        dz in prop_oneof![Just(0.0), Just(1e-300), Just(1e-12), -2.0f64..2.0],
-        nonzero in any::<bool>(),
-    ) {
-        let gs = glyphs();
-        let glyph = &gs[gi % gs.len()];
-        let (p, (dx, dy)) = special(glyph, pick, kind, angle);
-        let w = match wsel { 0 => 0.0, 1 => 1.0, 2 => 0.5, 3 => 1e-300, 4 => 1.0 - 1e-16, _ => 0.37 };
-        let ray = Ray::new(DVec3::new(p.x, p.y, w), DVec3::new(dx, dy, dz));
-        prop_assume!(ray.dir != DVec3::ZERO);
-        let fill = if nonzero { FillRule::NonZero } else { FillRule::EvenOdd };
-        check(glyph, fill, ray)?;
+fn feature_rays() -> impl Strategy<Value = FeatureRay> {
+    (
+        0usize..10_000,
+        0usize..1000,
+        0u8..4,
+        -3.2f64..3.2,
+        0u8..6,
+        prop_oneof![Just(0.0), Just(1e-300), Just(1e-12), -2.0f64..2.0],
+        any::<bool>(),
+    )
+}
+
+fn feature_ray_case(gs: &[Glyph], case: FeatureRay) -> Result<(), TestCaseError> {
+    let (gi, pick, kind, angle, wsel, dz, nonzero) = case;
+    let glyph = &gs[gi % gs.len()];
+    let (p, (dx, dy)) = special(glyph, pick, kind, angle);
+    let w = match wsel {
+        0 => 0.0,
+        1 => 1.0,
+        2 => 0.5,
+        3 => 1e-300,
+        4 => 1.0 - 1e-16,
+        _ => 0.37,
+    };
+    let ray = Ray::new(DVec3::new(p.x, p.y, w), DVec3::new(dx, dy, dz));
+    prop_assume!(ray.dir != DVec3::ZERO);
+    let fill = if nonzero {
+        FillRule::NonZero
+    } else {
+        FillRule::EvenOdd
+    };
+    check(glyph, fill, ray)
+}
+
+/// Rays along the extrusion through a vertex: a glyph, a vertex, up or down.
+type ParallelRay = (usize, usize, bool);
+
+fn parallel_rays() -> impl Strategy<Value = ParallelRay> {
+    (0usize..10_000, 0usize..1000, any::<bool>())
+}
+
+fn parallel_ray_case(gs: &[Glyph], (gi, pick, up): ParallelRay) -> Result<(), TestCaseError> {
+    let glyph = &gs[gi % gs.len()];
+    let (p, _) = special(glyph, pick, 0, 0.0);
+    let dz = if up { 1.0 } else { -1.0 };
+    let ray = Ray::new(DVec3::new(p.x, p.y, 0.5), DVec3::new(0.0, 0.0, dz));
+    check(glyph, FillRule::EvenOdd, ray)
+}
+
+/// Runs 3000 cases of `strategy` (after the seeds saved in `degenerate.proptest-regressions`),
+/// panicking with the smallest failing case.
+fn run_cases<S: Strategy>(strategy: S, case: impl Fn(S::Value) -> Result<(), TestCaseError>) {
+    let config = ProptestConfig {
+        cases: 3000,
+        source_file: Some(file!()),
+        ..ProptestConfig::default()
+    };
+    let mut runner = TestRunner::new(config);
+    if let Err(e) = runner.run(&strategy, case) {
+        panic!("{e}\n{runner}");
     }
+}
 
-    #[test]
-    fn rays_parallel_to_extrusion_through_vertices(
-        gi in 0usize..10_000,
-        pick in 0usize..1000,
-        up in any::<bool>(),
-    ) {
-        let gs = glyphs();
-        let glyph = &gs[gi % gs.len()];
-        let (p, _) = special(glyph, pick, 0, 0.0);
-        let dz = if up { 1.0 } else { -1.0 };
-        let ray = Ray::new(DVec3::new(p.x, p.y, 0.5), DVec3::new(0.0, 0.0, dz));
-        check(glyph, FillRule::EvenOdd, ray)?;
+#[test]
+fn degenerate_rays_through_outline_features() {
+    let gs = glyphs(committed_fonts());
+    run_cases(feature_rays(), |c| feature_ray_case(&gs, c));
+}
+
+#[test]
+fn degenerate_rays_through_outline_features_legacy_fonts() {
+    let fonts = legacy_fonts("degenerate_rays_through_outline_features_legacy_fonts");
+    if !fonts.is_empty() {
+        let gs = glyphs(fonts);
+        run_cases(feature_rays(), |c| feature_ray_case(&gs, c));
+    }
+}
+
+#[test]
+fn rays_parallel_to_extrusion_through_vertices() {
+    let gs = glyphs(committed_fonts());
+    run_cases(parallel_rays(), |c| parallel_ray_case(&gs, c));
+}
+
+#[test]
+fn rays_parallel_to_extrusion_through_vertices_legacy_fonts() {
+    let fonts = legacy_fonts("rays_parallel_to_extrusion_through_vertices_legacy_fonts");
+    if !fonts.is_empty() {
+        let gs = glyphs(fonts);
+        run_cases(parallel_rays(), |c| parallel_ray_case(&gs, c));
     }
 }

@@ -218,11 +218,13 @@ fn check_font_glyphs(path: &std::path::Path, names: &[&str]) {
     prismtext_testkit::assert_checked(total, 50_000, "pixels");
 }
 
+/// Four glyphs (their outlines have more elements than the legacy font's, which the oracle's
+/// cost follows).
 #[test]
 fn committed_font_glyphs_mask_is_exact() {
     check_font_glyphs(
         &prismtext_testkit::repo_path("fonts/NimbusRoman-Regular.ppf"),
-        &["at", "A", "g", "B", "ampersand", "percent"],
+        &["at", "A", "g", "B"],
     );
 }
 
