@@ -1,24 +1,11 @@
 //! The shipped fonts/ and encodings/ re-parse, round-trip through the writer, hold valid unique
 //! names, and the encodings name glyphs of the default font.
 
-use std::path::PathBuf;
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-fn files(dir: &str, ext: &str) -> Vec<PathBuf> {
-    let mut v: Vec<PathBuf> = std::fs::read_dir(root().join(dir))
-        .map(|d| d.filter_map(|e| e.ok().map(|e| e.path())).collect())
-        .unwrap_or_default();
-    v.retain(|p| p.extension().is_some_and(|e| e == ext));
-    v.sort();
-    v
-}
+use prismtext_testkit::{repo_path, shipped_fonts};
 
 #[test]
 fn shipped_fonts_round_trip() {
-    let fonts = files("fonts", "ppf");
+    let fonts = shipped_fonts();
     assert!(fonts.len() >= 7, "{fonts:?}");
     let mut total = 0;
     for p in &fonts {
@@ -39,13 +26,13 @@ fn shipped_fonts_round_trip() {
         assert_eq!(prismtext_ppf::parse_ppf(&text).unwrap(), font, "{p:?}");
     }
     assert!(total < 10_000_000, "fonts/ holds {total} bytes");
-    let music = prismtext_ppf::read_ppf(&root().join("fonts/Musica.ppf")).unwrap();
+    let music = prismtext_ppf::read_ppf(&repo_path("fonts/Musica.ppf")).unwrap();
     assert_eq!(music.glyph("Clave_sol").unwrap().unicodes, vec![0x1D11E]);
 }
 
 #[test]
 fn shipped_encodings_fit_their_fonts() {
-    let default = prismtext_ppf::read_ppf(&root().join("fonts/DejaVuSans.ppf")).unwrap();
+    let default = prismtext_ppf::read_ppf(&repo_path("fonts/DejaVuSans.ppf")).unwrap();
     for (enc, font) in [
         ("ascii", None),
         ("standard", None),
@@ -57,9 +44,9 @@ fn shipped_encodings_fit_their_fonts() {
         ("symbol", Some("StandardSymbolsPS")),
         ("music", Some("Musica")),
     ] {
-        let e = prismtext_ppf::read_ppe(&root().join(format!("encodings/{enc}.ppe"))).unwrap();
+        let e = prismtext_ppf::read_ppe(&repo_path(&format!("encodings/{enc}.ppe"))).unwrap();
         let f =
-            font.map(|f| prismtext_ppf::read_ppf(&root().join(format!("fonts/{f}.ppf"))).unwrap());
+            font.map(|f| prismtext_ppf::read_ppf(&repo_path(&format!("fonts/{f}.ppf"))).unwrap());
         let f = f.as_ref().unwrap_or(&default);
         assert!(!e.entries.is_empty());
         for entry in &e.entries {
