@@ -409,14 +409,16 @@ mod tests {
     #[test]
     fn bins_find_the_crossings_of_the_line_method_on_shipped_fonts() {
         let paths = crate::test_support::shipped_fonts(&["NimbusRoman-Regular.ppf", "Musica.ppf"]);
-        prismtext_testkit::assert_checked(check_fonts(&paths, 40), 10_000, "lines");
+        let lines = prismtext_testkit::assert_checked(check_fonts(&paths, 40), 10_000, "lines");
+        println!("{lines} lines checked");
     }
 
     #[test]
     fn bins_find_the_crossings_of_the_line_method_on_legacy_fonts() {
         let paths = crate::test_support::legacy_fonts();
         if !paths.is_empty() {
-            prismtext_testkit::assert_checked(check_fonts(&paths, 40), 10_000, "lines");
+            let lines = prismtext_testkit::assert_checked(check_fonts(&paths, 40), 10_000, "lines");
+            println!("{lines} lines checked");
         }
     }
 }
