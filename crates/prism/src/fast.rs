@@ -15,7 +15,7 @@ use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
 
 use crate::figure::grid::QuickWinding;
-use crate::figure::query::{fmax, Crossing, CrossingSink, Line, Reach, Shrink};
+use crate::figure::query::{fmax, fmin, Crossing, CrossingSink, Line, Reach, Shrink};
 use crate::stats::Sink;
 use crate::{Hit, HitPart, PreparedFigure, Ray};
 
@@ -98,10 +98,9 @@ pub(crate) fn intersect_local<S: Sink>(
         sink.count(|s| s.rays_rejected_early += 1);
         return;
     };
-    // As `f64::max` / `f64::min` (a NaN bound is ignored), in one instruction each: this is the
-    // start of every later computation.
-    let a = if t_min > t_lo { t_min } else { t_lo };
-    let b = if t_max < t_hi { t_max } else { t_hi };
+    // (A NaN `t_min` or `t_max` gives the cap's bound.)
+    let a = fmax(t_min, t_lo);
+    let b = fmin(t_max, t_hi);
     if a >= b || a.is_nan() || b.is_nan() || fig.runs.is_empty() {
         sink.count(|s| s.rays_rejected_early += 1);
         return;
@@ -126,9 +125,9 @@ pub(crate) fn intersect_local<S: Sink>(
         }
         return;
     }
-    // The winding at the stretch's start where the grid's sub-cells answer it without a line:
-    // a nearest-hit query entering through a cap inside the figure is then done (that cap is
-    // the first hit), before the projected line is even set up.
+    // Where the walk starts (the winding number at the stretch's start). First the grid's
+    // sub-cells, which need no line: a nearest-hit query entering through a cap inside the
+    // figure is then done (that cap is the first hit) before the projected line is set up.
     let p_a = Point::new(o.x + a * d.x, o.y + a * d.y);
     let quick = match &fig.grid {
         Some(grid) if a.is_finite() => grid.quick_winding(p_a),
@@ -151,62 +150,109 @@ pub(crate) fn intersect_local<S: Sink>(
         g_b: b * k,
         shrink: Shrink::Off,
     };
-    // The winding at g_a from the grid when it is certified: then only the stretch itself is
-    // searched (and a ray entering through a cap inside the figure needs no search at all).
+    let Some(start) = walk_start(fig, local, (a, b), quick, p_a, &line, sink) else {
+        return;
+    };
+    // Steps 4–5: the crossings sorted by distance, walked from the start's winding number.
+    walk(fig, &line, start, k, &caps, nearest, sink, emit);
+}
+
+/// What the walk over the stretch's crossings starts from: the winding number at the stretch's
+/// start, or how it is found, which decides the crossings to search.
+#[derive(Clone, Copy, Debug)]
+enum Start {
+    /// Certified by the grid at the stretch's start: only the stretch is searched.
+    Certified(i32),
+    /// Certified by the grid at the stretch's end (its start lies near the outline, e.g. a
+    /// shadow ray leaving a side wall): every crossing of the stretch is searched, and the
+    /// winding at the start is the end's minus their signs.
+    CertifiedAtEnd(i32),
+    /// Not certified: the line method, searching the crossings on the shorter side of the
+    /// stretch too (`forward`: the side before it).
+    LineMethod { forward: bool },
+}
+
+/// The "where do we start" decision for a ray whose stretch is `(a, b)` (ray parameters) and
+/// whose line is `line`: the grid's winding at the stretch's start (`quick`, of the point `p_a`),
+/// else at its end, else the line method; `None` when the line misses the figure.
+#[inline(always)]
+fn walk_start<S: Sink>(
+    fig: &PreparedFigure,
+    local: &Ray,
+    (a, b): (f64, f64),
+    quick: QuickWinding,
+    p_a: Point,
+    line: &Line,
+    sink: &mut S,
+) -> Option<Start> {
     if a.is_finite() {
         if let Some(grid) = &fig.grid {
-            if let Some(w) = grid.finish_winding(fig, quick, p_a, &line, sink) {
+            if let Some(w) = grid.finish_winding(fig, quick, p_a, line, sink) {
                 sink.count(|s| s.rays_grid_winding += 1);
-                stretch_walk(fig, &line, w, k, &caps, nearest, sink, emit);
-                return;
+                return Some(Start::Certified(w));
             }
-            // Near the outline at the stretch's start (a shadow ray leaving a side wall): the
-            // winding there is the one certified at the stretch's end minus the crossings
-            // between, when the end can be certified.
-            // (The same forward line, as seen from the end: the crossings are classified as
-            // the stretch's own are, which a reversed line would not do at vertices.)
+            // The same forward line, as seen from the end: the crossings are classified as
+            // the stretch's own are, which a reversed line would not do at vertices.
             if b.is_finite() {
                 let at_b = Line {
                     g_a: line.g_b,
-                    ..line
+                    ..*line
                 };
+                let (o, d) = (local.origin, local.dir);
                 let p_b = Point::new(o.x + b * d.x, o.y + b * d.y);
                 if let Some(w_b) = grid.winding(fig, p_b, &at_b, sink) {
                     sink.count(|s| s.rays_grid_winding_at_end += 1);
-                    let mut buf = CrossBuf::default();
-                    let mut full = line;
-                    stretch_query(fig, &mut full, caps.lambda, &mut buf, sink);
-                    let xs = buf.as_mut_slice();
-                    let w_a = w_b - xs.iter().map(|c| c.sign).sum::<i32>();
-                    sort_by_g(xs);
-                    walk_sorted(fig, xs, w_a, k, &caps, &mut emit);
-                    return;
+                    return Some(Start::CertifiedAtEnd(w_b));
                 }
             }
             sink.count(|s| s.rays_grid_fallback += 1);
         }
     }
-    let (g_min, g_max) = match fig.reach(&line) {
+    match fig.reach(line) {
         Reach::Miss => {
             sink.count(|s| s.rays_rejected_early += 1);
+            None
+        }
+        // The winding at g_a needs every crossing on one side of it: the shorter side.
+        Reach::Extent(g_min, g_max) => Some(Start::LineMethod {
+            forward: line.g_a - g_min <= g_max - line.g_b,
+        }),
+    }
+}
+
+/// The walk from `start`: the entry cap if inside at the stretch's start, the state flips of
+/// the sorted crossings, the exit cap if still inside. A nearest-hit query first searches for
+/// the first crossings only (the stretch shrinks to each one found); their group must flip the
+/// state, or the search is redone in full (the first crossings cancel, e.g. duplicate contours).
+#[allow(clippy::too_many_arguments)]
+#[inline(always)]
+fn walk<S: Sink>(
+    fig: &PreparedFigure,
+    line: &Line,
+    start: Start,
+    k: f64,
+    caps: &Caps,
+    nearest: bool,
+    sink: &mut S,
+    mut emit: impl FnMut(Hit) -> bool,
+) {
+    let fill = fig.fill_rule();
+    // (The winding from the end is only known once every crossing is.)
+    let shrink = nearest && !matches!(start, Start::CertifiedAtEnd(_));
+    // A winding known before any search: a stop at the entry cap saves the search.
+    let known = matches!(start, Start::Certified(_));
+    if let Start::Certified(w) = start {
+        if !entry_cap(caps, fill.is_inside(w), &mut emit) {
             return;
         }
-        Reach::Extent(lo, hi) => (lo, hi),
-    };
-    // The winding at g_a needs every crossing on one side of it: take the shorter side.
-    let forward = line.g_a - g_min <= g_max - line.g_b;
+    }
     let mut buf = CrossBuf::default();
-    let mut run_line = directed(&line, forward, nearest);
-    let w_raw = fig.line_query::<true, _, _>(&mut run_line, &mut buf, sink);
-    let fill = fig.fill_rule();
-    let mut w = to_forward(w_raw, forward, &mut buf);
+    let mut w = search(fig, line, start, shrink, caps.lambda, &mut buf, sink);
     let mut inside = fill.is_inside(w);
-    // Inside at the entry cap: that is the first hit, whatever lies beyond.
-    if !entry_cap(&caps, inside, &mut emit) {
+    if !known && !entry_cap(caps, inside, &mut emit) {
         return;
     }
-    if nearest && !buf.as_mut_slice().is_empty() {
-        // Only the first group of crossings is complete: it must flip the state, or we redo.
+    if shrink && !buf.as_mut_slice().is_empty() {
         let xs = buf.as_mut_slice();
         sort_by_g(xs);
         if let Some(hit) = group_flip(fig, xs, 0, &mut w, &mut inside, k).1 {
@@ -214,15 +260,42 @@ pub(crate) fn intersect_local<S: Sink>(
             return;
         }
         buf = CrossBuf::default();
-        let mut full = directed(&line, forward, false);
-        let w_raw = fig.line_query::<true, _, _>(&mut full, &mut buf, sink);
-        w = to_forward(w_raw, forward, &mut buf);
+        w = search(fig, line, start, false, caps.lambda, &mut buf, sink);
         inside = fill.is_inside(w);
     }
-    // Step 4: sort by distance; step 5: walk.
     let xs = buf.as_mut_slice();
     sort_by_g(xs);
-    walk_crossings(fig, xs, w, inside, k, &caps, &mut emit);
+    walk_crossings(fig, xs, w, inside, k, caps, &mut emit);
+}
+
+/// Pushes the crossings the walk from `start` needs into `buf`, along the forward line, and
+/// returns the winding number just after the stretch's start; `shrink`: only the first
+/// crossings are wanted (see [`Shrink`]).
+#[inline(always)]
+fn search<S: Sink>(
+    fig: &PreparedFigure,
+    line: &Line,
+    start: Start,
+    shrink: bool,
+    lambda: (f64, f64),
+    buf: &mut CrossBuf,
+    sink: &mut S,
+) -> i32 {
+    match start {
+        Start::Certified(w) => {
+            stretch_query(fig, &mut directed(line, true, shrink), lambda, buf, sink);
+            w
+        }
+        Start::CertifiedAtEnd(w_b) => {
+            stretch_query(fig, &mut directed(line, true, false), lambda, buf, sink);
+            w_b - buf.as_mut_slice().iter().map(|c| c.sign).sum::<i32>()
+        }
+        Start::LineMethod { forward } => {
+            let mut run_line = directed(line, forward, shrink);
+            let w_raw = fig.line_query::<true, _, _>(&mut run_line, buf, sink);
+            to_forward(w_raw, forward, buf)
+        }
+    }
 }
 
 /// The ray's parameter range between the cap planes `w = 0` and `w = 1` (ordered), from its
@@ -265,71 +338,6 @@ struct Caps {
     /// The stretch `(a, b)` in units of the line parameter λ (point `o + λ e`): `(a m, b m)`,
     /// known early (`g_a / |e|²` would wait for two divisions).
     lambda: (f64, f64),
-}
-
-/// The walk when the winding `w` at the stretch start `g_a` is known: crossings are only searched
-/// inside the stretch (forward; nearest-hit queries shrink it to the first crossing found).
-#[allow(clippy::too_many_arguments)]
-#[inline(always)]
-fn stretch_walk<S: Sink>(
-    fig: &PreparedFigure,
-    line: &Line,
-    mut w: i32,
-    k: f64,
-    caps: &Caps,
-    nearest: bool,
-    sink: &mut S,
-    mut emit: impl FnMut(Hit) -> bool,
-) {
-    let fill = fig.fill_rule();
-    let mut inside = fill.is_inside(w);
-    if !entry_cap(caps, inside, &mut emit) {
-        return;
-    }
-    let w_start = w;
-    let mut buf = CrossBuf::default();
-    let mut run_line = Line {
-        shrink: if nearest { Shrink::Lower } else { Shrink::Off },
-        ..*line
-    };
-    stretch_query(fig, &mut run_line, caps.lambda, &mut buf, sink);
-    if nearest && !buf.as_mut_slice().is_empty() {
-        let xs = buf.as_mut_slice();
-        sort_by_g(xs);
-        if let Some(hit) = group_flip(fig, xs, 0, &mut w, &mut inside, k).1 {
-            emit(hit);
-            return;
-        }
-        // The first crossings cancel: collect them all.
-        buf = CrossBuf::default();
-        let mut full = Line {
-            shrink: Shrink::Off,
-            ..*line
-        };
-        stretch_query(fig, &mut full, caps.lambda, &mut buf, sink);
-        w = w_start;
-        inside = fill.is_inside(w);
-    }
-    let xs = buf.as_mut_slice();
-    sort_by_g(xs);
-    walk_crossings(fig, xs, w, inside, k, caps, &mut emit);
-}
-
-/// Emits the hits of the stretch from its sorted crossings `xs` (all of them) and the winding
-/// `w` just after its start: the entry cap if inside there, the state flips, the exit cap.
-#[inline]
-fn walk_sorted(
-    fig: &PreparedFigure,
-    xs: &[Crossing],
-    w: i32,
-    k: f64,
-    caps: &Caps,
-    emit: &mut impl FnMut(Hit) -> bool,
-) {
-    let inside = fig.fill_rule().is_inside(w);
-    if entry_cap(caps, inside, emit) {
-        walk_crossings(fig, xs, w, inside, k, caps, emit);
-    }
 }
 
 /// Emits the entry cap's hit when the ray is inside at the stretch's start; false when `emit`
