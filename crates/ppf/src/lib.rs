@@ -74,6 +74,7 @@ pub use model::{
     Contour, Element, Encoding, EncodingEntry, FillRule, Font, FontInfo, Glyph, KernPair, Segment,
 };
 pub use parse::{index_ppf, parse_outline, parse_ppe, parse_ppf, FontIndex, OutlineRef};
+pub use validate::TINY_OUTLINE_EM;
 pub use write::{write_ppe, write_ppf};
 
 /// Reads a file as UTF-8 text, with typed errors naming the file.

@@ -2,7 +2,7 @@
 //! cubic roots as the paper had them, not polished), on rays that hit the glyph prism's world box; plus the early-rejection rates of both, bytes per prepared
 //! glyph and the instance size.
 //!
-//! `CARGO_TARGET_DIR=/work/target-prism cargo bench -p prismtext-prism --bench intersect`
+//! `cargo bench -p prismtext-prism --bench intersect` (the fonts come from `../shared/rtrace/fonts`)
 //! The summary (per-glyph medians over whole fonts) is printed first, then criterion runs.
 
 use std::hint::black_box;

@@ -47,10 +47,9 @@ impl Cubic {
 }
 
 /// A root is accepted after a Halley step whose predicted error is below this (`n³` times the
-/// derivatives' ratios, `n` the Newton step `|f/f'|`; see [`bracketed_root`]). Parameters
-/// live in [0, 1] (relative to the piece). Newton's method was stopped after a step below
-/// 1e-7, an error of about `|f''/2f'|·1e-14`, one evaluation later for the common roots; this
-/// bound does not grow with the ratios (nearly tangent crossings take more steps instead).
+/// derivatives' ratios, `n = |f/f'|` the distance estimate at the step's start; see
+/// [`bracketed_root`]). Parameters live in [0, 1] (relative to the piece). The bound does not
+/// grow with the ratios: nearly tangent crossings take more steps instead.
 const HALLEY_ERROR: f64 = 1e-14;
 /// Bracket halvings cap the work even when Halley's steps misbehave.
 const MAX_ITERS: u32 = 80;
@@ -89,11 +88,7 @@ pub(crate) fn bracketed_root(
         if v == 0.0 {
             return (s, iters);
         }
-        // The bracket update by bit selection: its side is data-dependent (unpredictable).
-        let m = 0u64.wrapping_sub(((v >= 0.0) == lo_above) as u64);
-        let (sb, lb, hb) = (s.to_bits(), lo.to_bits(), hi.to_bits());
-        lo = f64::from_bits((sb & m) | (lb & !m));
-        hi = f64::from_bits((hb & m) | (sb & !m));
+        (lo, hi) = bracket_update((v >= 0.0) == lo_above, s, lo, hi);
         // Halley's step (cubic convergence: one evaluation fewer per root than Newton's).
         let halley = s - 2.0 * v * dv / (2.0 * dv * dv - v * ddv);
         if halley > lo && halley < hi {
@@ -121,6 +116,19 @@ pub(crate) fn bracketed_root(
         }
     }
     (s, iters)
+}
+
+/// The bracket `(lo, hi)` with `s` replacing `lo` (`to_lo`) or `hi`, by bit masks instead of a
+/// branch on the data-dependent side: without, 0.33 more mispredicted branches per ray
+/// (callgrind, cupertin isotropic 4.77 → 5.11) for 0.5 fewer instructions.
+#[inline(always)]
+fn bracket_update(to_lo: bool, s: f64, lo: f64, hi: f64) -> (f64, f64) {
+    let m = 0u64.wrapping_sub(to_lo as u64);
+    let (sb, lb, hb) = (s.to_bits(), lo.to_bits(), hi.to_bits());
+    (
+        f64::from_bits((sb & m) | (lb & !m)),
+        f64::from_bits((hb & m) | (sb & !m)),
+    )
 }
 
 /// Real roots of `a s² + b s + c`, sorted, numerically stable; a leading coefficient negligible

@@ -27,7 +27,7 @@ pub struct FastStats {
     pub stretches_by_runs: u64,
     /// Pieces of the looked-up bins examined (up to the first one beyond the stretch).
     pub bin_pieces_listed: u64,
-    /// Runs (boxes of up to 8 consecutive pieces) tested.
+    /// Runs (boxes of up to 4 consecutive pieces, `RUN_LEN`) tested.
     pub runs_visited: u64,
     /// Runs whose box lies on one side of the projected line.
     pub runs_culled_side: u64,
@@ -51,7 +51,7 @@ pub struct FastStats {
     pub pieces_split_at_critical: u64,
     /// Roots computed.
     pub roots: u64,
-    /// Newton / bisection iterations over all roots.
+    /// Halley / bisection iterations over all roots.
     pub solver_iterations: u64,
 }
 

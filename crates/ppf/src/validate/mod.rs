@@ -188,9 +188,11 @@ impl Diagnostic {
 /// Bounds beyond which coordinates are "far outside the em box", em units.
 const EM_BOX_MIN: f64 = -2.0;
 const EM_BOX_MAX: f64 = 3.0;
-/// Outlines smaller than this (em) are refused by the prism core (its relative tolerances'
-/// squares would underflow): `prismtext_prism::MIN_FIGURE_SIZE`.
-const TINY_OUTLINE_EM: f64 = 1e-30;
+/// The smallest outline size (em, the larger of its box's width and height) the prism core
+/// accepts: below it, the core's relative tolerances' squares would underflow. The core's
+/// `MIN_FIGURE_SIZE` is this constant; [`check_font`] warns (W0109, tiny-outline) for a smaller
+/// glyph.
+pub const TINY_OUTLINE_EM: f64 = 1e-30;
 
 /// Checks a parsed font. `map` must come from parsing the same text.
 pub fn check_font(font: &Font, map: &FontSourceMap) -> Vec<Diagnostic> {

@@ -1,13 +1,12 @@
 //! Line-space bins for the stretch query: the pieces a 2D line can meet, looked up by the
-//! line's slope and offset instead of walked cell by cell.
+//! line's slope and offset.
 //!
 //! A query line is either x-dominant (`|e.x| >= |e.y|`: coordinates `u = x`, `v = y`) or
 //! y-dominant (`u = y`, `v = x`); in its family it is `v = v_c + s (u - u_c)` with slope
 //! `s = e_v e_u ∈ [-1, 1]` (exact: `e_u = ±1`) and `v_c` its offset at the figure's centre
 //! `u_c`. Each family's `(s, v_c)` rectangle is cut into bins, and each bin lists every piece
 //! whose box some line of the bin meets (padded), in ray order for either direction. A query then tests only
-//! the pieces of one bin whose u-range meets its stretch: no column or row indices, no cell
-//! lists, no visited mask.
+//! the pieces of one bin whose u-range meets its stretch.
 //!
 //! The lists only cull: each listed piece is decided by the same [`piece_step`] as everywhere
 //! else, and a piece left out has its box wholly on one side of the line, so it has no
@@ -204,7 +203,7 @@ impl Scan {
                 break;
             }
             sink.count(|s| s.bin_pieces_listed += 1);
-            if (hi < self.ua) | (lo > self.ub) {
+            if hi < self.ua || lo > self.ub {
                 continue;
             }
             let (h0, h3) = (line.h(p0), line.h(p3));

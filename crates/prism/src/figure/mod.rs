@@ -12,8 +12,9 @@ use prismtext_ppf::{Element, FillRule, Glyph, Segment};
 
 use crate::Error;
 
-/// Smallest outline size (em) accepted by [`PreparedFigure::new`].
-pub const MIN_FIGURE_SIZE: f64 = 1e-30;
+/// Smallest outline size (em) accepted by [`PreparedFigure::new`]: the format crate's
+/// [`prismtext_ppf::TINY_OUTLINE_EM`], below which its check warns.
+pub const MIN_FIGURE_SIZE: f64 = prismtext_ppf::TINY_OUTLINE_EM;
 /// Largest absolute outline coordinate (em) accepted by [`PreparedFigure::new`].
 pub const MAX_FIGURE_COORDINATE: f64 = 1e30;
 

@@ -47,7 +47,9 @@ pub(crate) struct Line {
     pub shrink: Shrink,
 }
 
-/// Minimum of two numbers that are never NaN here (plain compare: cheaper than `f64::min`).
+/// Minimum of two numbers by a plain compare (`b` if either is NaN): `f64::min`'s NaN handling
+/// in this module and the fast path costs 65 more instructions per ray (callgrind, cupertin
+/// isotropic, 841 → 906).
 #[inline(always)]
 pub(crate) fn fmin(a: f64, b: f64) -> f64 {
     if a < b {
@@ -57,7 +59,7 @@ pub(crate) fn fmin(a: f64, b: f64) -> f64 {
     }
 }
 
-/// Maximum of two numbers that are never NaN here.
+/// Maximum of two numbers by a plain compare (`b` if either is NaN); see [`fmin`].
 #[inline(always)]
 pub(crate) fn fmax(a: f64, b: f64) -> f64 {
     if a > b {
@@ -65,26 +67,6 @@ pub(crate) fn fmax(a: f64, b: f64) -> f64 {
     } else {
         b
     }
-}
-
-/// The next float above `x` (`f64::next_up`, which needs a newer toolchain than ours).
-#[inline]
-fn next_up(x: f64) -> f64 {
-    if x.is_nan() || x == f64::INFINITY {
-        x
-    } else if x == 0.0 {
-        f64::from_bits(1)
-    } else if x > 0.0 {
-        f64::from_bits(x.to_bits() + 1)
-    } else {
-        f64::from_bits(x.to_bits() - 1)
-    }
-}
-
-/// The next float below `x`.
-#[inline]
-fn next_down(x: f64) -> f64 {
-    -next_up(-x)
 }
 
 impl Line {
@@ -239,10 +221,7 @@ pub(crate) fn piece_step<S: Sink, C: CrossingSink>(
     out: &mut C,
     sink: &mut S,
 ) -> i32 {
-    let same = (h_prev >= 0.0) == (h_next >= 0.0);
-    // One data-dependent branch (non-short-circuit operators).
-    let near = (h_prev.abs() <= pc.hull_margin) | (h_next.abs() <= pc.hull_margin);
-    if !same | (pc.cubic & near) {
+    if may_cross(pc, h_prev, h_next) {
         piece_crossings(pc, index, h_prev, h_next, line, out, sink)
     } else {
         sink.count(|s| {
@@ -251,6 +230,26 @@ pub(crate) fn piece_step<S: Sink, C: CrossingSink>(
         });
         0
     }
+}
+
+/// Whether a piece with end values `h0`, `h3` of `h` may cross the line: the end classes differ,
+/// or it is a cubic with an end nearer the line than the hull margin. By non-short-circuit
+/// `|`/`&`, one branch: with `||`/`&&`, 0.22 more mispredicted branches per ray for 8 fewer
+/// instructions (callgrind, cupertin isotropic), 1% slower; written with `!=` instead of
+/// `!(==)`, LLVM branches again (+0.44 mispredicted per ray).
+#[inline(always)]
+fn may_cross(pc: &Piece, h0: f64, h3: f64) -> bool {
+    let same = (h0 >= 0.0) == (h3 >= 0.0);
+    let near = (h0.abs() <= pc.hull_margin) | (h3.abs() <= pc.hull_margin);
+    !same | (pc.cubic & near)
+}
+
+/// Whether the Bernstein coefficients `q` of a piece's `h'` (over 3) share one sign, so `h` is
+/// monotone on the piece. By non-short-circuit `&`/`|`: with `&&`/`||`, 0.12 more mispredicted
+/// branches per ray for 4 fewer instructions (callgrind, cupertin isotropic).
+#[inline(always)]
+fn same_sign(q0: f64, q1: f64, q2: f64) -> bool {
+    ((q0 >= 0.0) & (q1 >= 0.0) & (q2 >= 0.0)) | ((q0 <= 0.0) & (q1 <= 0.0) & (q2 <= 0.0))
 }
 
 /// Net winding contribution before `g_a` of one piece whose end values of `h` are `h0`, `h3`;
@@ -335,10 +334,8 @@ pub(crate) fn piece_crossings<S: Sink, C: CrossingSink>(
     let f = Cubic::from_bernstein([h0, h1, h2, h3]);
     // Cut [0, 1] where h' = 0 (Bernstein coefficients of h'/3: q0, q1, q2).
     let (q0, q1, q2) = (h1 - h0, h2 - h1, h3 - h2);
-    let monotone =
-        ((q0 >= 0.0) & (q1 >= 0.0) & (q2 >= 0.0)) | ((q0 <= 0.0) & (q1 <= 0.0) & (q2 <= 0.0));
     let g_range = (g_min, g_max);
-    if monotone {
+    if same_sign(q0, q1, q2) {
         // The common case: then net != 0 (equal end classes were hull-rejected above), one root.
         return root(
             pc,
@@ -423,8 +420,8 @@ fn place<C: CrossingSink>(
             // Keep crossings equal to this one (they may cancel it), drop those past it.
             match line.shrink {
                 Shrink::Off => {}
-                Shrink::Lower => line.g_b = next_up(g),
-                Shrink::Raise => line.g_a = next_down(g),
+                Shrink::Lower => line.g_b = g.next_up(),
+                Shrink::Raise => line.g_a = g.next_down(),
             }
         }
         0
