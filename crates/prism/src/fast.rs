@@ -6,10 +6,15 @@
 //! largest component is ±1 (scale-free), and the ray parameter of a crossing is recovered as
 //! `t = g / (m |e|²)`, never by dividing by one small component.
 //!
-//! The winding number at the start of the needed stretch comes from the figure's grid when the
-//! grid can certify it (then only the stretch is searched, among the pieces of the line's bin in
-//! the figure's line-space bins); otherwise from the line method (every crossing on the shorter
-//! side of the stretch).
+//! [`intersect_local`] takes one decision, where the walk starts ([`walk_start`]): the winding
+//! number at the start of the needed stretch from the figure's grid when the grid can certify it
+//! there (then only the stretch is searched, among the pieces of the line's bin in the figure's
+//! line-space bins), else from the winding certified at the stretch's end (the whole stretch is
+//! searched), else the line method (every crossing on the shorter side of the stretch too).
+//! Two cases finish before that: a ray parallel to the extrusion (a point-in-figure test) and a
+//! nearest-hit query entering through a cap where the grid's sub-cells alone say "inside". Then
+//! one walk ([`walk`]) emits the hits, with one redo for nearest-hit queries whose first
+//! crossings cancel.
 
 use arrayvec::ArrayVec;
 use kurbo::{Point, Vec2};
