@@ -113,6 +113,14 @@ fn within(p: Point, lo: Point, hi: Point, pad: f64) -> bool {
     (p.x >= lo.x - pad) & (p.x <= hi.x + pad) & (p.y >= lo.y - pad) & (p.y <= hi.y + pad)
 }
 
+/// Whether `p` lies in the half-open box `lo..hi` (false for NaN), by non-short-circuit `&`:
+/// with `&&`, the benchmark scene (320x180, callgrind) takes 32 k more mispredicted branches
+/// (1.58 → 1.61 M) for 0.28 M fewer instructions (of 305 M).
+#[inline(always)]
+fn within_half_open(p: Point, lo: Point, hi: Point) -> bool {
+    (p.x >= lo.x) & (p.x < hi.x) & (p.y >= lo.y) & (p.y < hi.y)
+}
+
 /// What [`Grid::quick_winding`] knows of a point's winding number.
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum QuickWinding {
@@ -355,7 +363,7 @@ impl Grid {
     /// padding from the outline); `false` means "not known", never "outside".
     #[inline(always)]
     pub(crate) fn certainly_inside(&self, p: Point) -> bool {
-        if !(p.x >= self.lo.x && p.x < self.hi.x && p.y >= self.lo.y && p.y < self.hi.y) {
+        if !within_half_open(p, self.lo, self.hi) {
             return false; // (NaN too)
         }
         let code = self.sub_cell(p).3;
