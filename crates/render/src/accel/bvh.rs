@@ -7,7 +7,7 @@ use arrayvec::ArrayVec;
 use glam::DVec3;
 
 use super::build::{build_node, BuildPrim, Node2};
-use super::wide::{collapse, next_down32, next_up32, Node4, WideRay, EMPTY};
+use super::wide::{collapse, f32_down, f32_up, Node4, WideRay, EMPTY};
 use super::{union_crossings, Nearest};
 use crate::geometry::{Aabb, Ray};
 use crate::shape::{Hit, LocalSurface, MaterialId, Occlusion, Shape};
@@ -20,25 +20,6 @@ pub struct Bvh {
     nodes: Vec<Node4>,
     prims: Vec<Box<dyn Shape>>,
     bounds: Aabb,
-}
-
-/// f64 → f32 rounded down (t_min) or up (t_max), keeping infinities.
-fn f32_down(x: f64) -> f32 {
-    let f = x as f32;
-    if (f as f64) > x {
-        next_down32(f)
-    } else {
-        f
-    }
-}
-
-fn f32_up(x: f64) -> f32 {
-    let f = x as f32;
-    if (f as f64) < x {
-        next_up32(f)
-    } else {
-        f
-    }
 }
 
 impl Bvh {

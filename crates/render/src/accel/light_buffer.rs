@@ -38,6 +38,7 @@ use glam::DVec3;
 use crate::geometry::{Aabb, Ray};
 use crate::shape::{Hit, Shape};
 
+use super::wide::f32_down;
 use super::Nearest;
 
 /// Padding of the projected rectangles, face units.
@@ -219,7 +220,7 @@ impl LightBuffer {
                     let bound = (z_min * z_min * (1.0 + min2(i0, i1) + min2(j0, j1))).max(near2);
                     face_wide.push(Entry {
                         id: m,
-                        near2: round_down(bound * (1.0 - 1e-9)),
+                        near2: f32_down(bound * (1.0 - 1e-9)),
                     });
                     continue;
                 }
@@ -267,7 +268,7 @@ impl LightBuffer {
                     start[c] -= 1;
                     entries[start[c] as usize] = Entry {
                         id: r.member,
-                        near2: round_down(bound),
+                        near2: f32_down(bound),
                     };
                 }
             }
@@ -444,17 +445,6 @@ impl LightBuffer {
     #[inline]
     pub fn starts_here(&self, ray: &Ray) -> bool {
         ray.origin == self.position
-    }
-}
-
-/// The largest f32 not above `x`, for finite `x >= 0` (a positive f32's successor and
-/// predecessor are its bit pattern plus and minus one).
-fn round_down(x: f64) -> f32 {
-    let f = x as f32;
-    if f64::from(f) > x {
-        f32::from_bits(f.to_bits() - 1)
-    } else {
-        f
     }
 }
 

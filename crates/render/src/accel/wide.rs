@@ -27,36 +27,37 @@ pub(super) struct Node4 {
     pub count: [u32; 4],
 }
 
-/// The next f32 above `x` (`f32::next_up` needs Rust 1.86; the workspace supports 1.85).
-pub(super) fn next_up32(x: f32) -> f32 {
-    if x.is_nan() || x == f32::INFINITY {
-        return x;
+/// `x` rounded down to f32 (infinities kept).
+#[inline]
+pub(super) fn f32_down(x: f64) -> f32 {
+    let f = x as f32;
+    if (f as f64) > x {
+        f.next_down()
+    } else {
+        f
     }
-    if x == 0.0 {
-        return f32::from_bits(1);
-    }
-    let b = x.to_bits();
-    f32::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
 }
 
-/// The next f32 below `x`.
-pub(super) fn next_down32(x: f32) -> f32 {
-    -next_up32(-x)
+/// `x` rounded up to f32 (infinities kept).
+#[inline]
+pub(super) fn f32_up(x: f64) -> f32 {
+    let f = x as f32;
+    if (f as f64) < x {
+        f.next_up()
+    } else {
+        f
+    }
 }
 
 /// `x` rounded down to f32, then two more ulps down (they absorb the rounding of
 /// `box - origin` in the slab test).
 fn down(x: f64) -> f32 {
-    let f = x as f32;
-    let f = if (f as f64) > x { next_down32(f) } else { f };
-    next_down32(next_down32(f))
+    f32_down(x).next_down().next_down()
 }
 
 /// `x` rounded up to f32, then two more ulps up.
 fn up(x: f64) -> f32 {
-    let f = x as f32;
-    let f = if (f as f64) < x { next_up32(f) } else { f };
-    next_up32(next_up32(f))
+    f32_up(x).next_up().next_up()
 }
 
 impl Node4 {

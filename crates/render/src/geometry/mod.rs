@@ -1,11 +1,9 @@
-//! Basic geometry shared by every shape: rays, boxes, affine transforms, and the error bounds
-//! used to spawn secondary rays robustly.
+//! Basic geometry shared by every shape: rays and boxes (the prism core's [`Ray`] and [`Aabb`],
+//! one vocabulary for both crates), affine transforms, and the error bounds used to spawn
+//! secondary rays robustly.
 
-mod aabb;
 mod affine;
-mod ray;
 pub mod robust;
 
-pub use aabb::Aabb;
 pub use affine::Affine;
-pub use ray::Ray;
+pub use prismtext_prism::{Aabb, Ray};

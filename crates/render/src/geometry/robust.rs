@@ -69,9 +69,9 @@ pub fn offset_origin(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> DVec3 {
 #[inline(always)]
 fn away(x: f64, offset: f64) -> f64 {
     if offset > 0.0 {
-        next_up(x)
+        x.next_up()
     } else if offset < 0.0 {
-        next_down(x)
+        x.next_down()
     } else {
         x
     }
@@ -85,37 +85,9 @@ pub fn spawn_to(p: DVec3, p_err: DVec3, ng: DVec3, target: DVec3) -> (Ray, f64) 
     (Ray::new(o, target - o), 1.0 - 1e-9)
 }
 
-/// The next representable f64 above `x`.
-#[inline]
-pub fn next_up(x: f64) -> f64 {
-    if x.is_nan() || x == f64::INFINITY {
-        return x;
-    }
-    if x == 0.0 {
-        return f64::from_bits(1);
-    }
-    let b = x.to_bits();
-    f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
-}
-
-/// The next representable f64 below `x`.
-#[inline]
-pub fn next_down(x: f64) -> f64 {
-    -next_up(-x)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn next_up_down_are_adjacent() {
-        for x in [1.0, -1.0, 0.0, 1e-300, -3.5e7] {
-            assert!(next_up(x) > x);
-            assert!(next_down(x) < x);
-            assert_eq!(next_down(next_up(x)), if x == 0.0 { 0.0 } else { x });
-        }
-    }
 
     #[test]
     fn spawn_goes_to_the_side_of_the_direction() {

@@ -29,10 +29,9 @@ impl GlyphPrism {
     pub fn new(inst: PrismInstance, material: MaterialId) -> Self {
         let pl = inst.placement();
         let size = pl.x_axis.length() + pl.y_axis.length() + pl.z_axis.length();
-        let b = inst.bounds();
         GlyphPrism {
             tol: size * GLYPH_REL_TOLERANCE,
-            bounds: Aabb::new(b.min, b.max).padded(0.0),
+            bounds: inst.bounds().padded(0.0),
             inst,
             material,
         }
@@ -92,29 +91,17 @@ impl Shape for GlyphPrism {
 
     #[inline]
     fn intersect<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit<'a>> {
-        let r = prismtext_prism::Ray {
-            origin: ray.origin,
-            dir: ray.dir,
-        };
-        self.inst.intersect(&r, t_min, t_max).map(|h| self.wrap(h))
+        self.inst.intersect(ray, t_min, t_max).map(|h| self.wrap(h))
     }
 
     #[inline]
     fn occluded(&self, ray: &Ray, t_min: f64, t_max: f64) -> bool {
-        let r = prismtext_prism::Ray {
-            origin: ray.origin,
-            dir: ray.dir,
-        };
-        self.inst.occluded(&r, t_min, t_max)
+        self.inst.occluded(ray, t_min, t_max)
     }
 
     fn intersect_all<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64, out: &mut Vec<Hit<'a>>) {
-        let r = prismtext_prism::Ray {
-            origin: ray.origin,
-            dir: ray.dir,
-        };
         let mut hits = Vec::new();
-        self.inst.intersect_all(&r, t_min, t_max, &mut hits);
+        self.inst.intersect_all(ray, t_min, t_max, &mut hits);
         out.extend(hits.into_iter().map(|h| self.wrap(h)));
     }
 
@@ -123,10 +110,6 @@ impl Shape for GlyphPrism {
     }
 
     fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
-        let r = prismtext_prism::Ray {
-            origin: ray.origin,
-            dir: ray.dir,
-        };
         let ph = prismtext_prism::Hit {
             t: hit.t,
             // CSG rewrites `entering` for the combined solid; the prism's own flag is that
@@ -134,7 +117,7 @@ impl Shape for GlyphPrism {
             entering: hit.entering ^ hit.flipped,
             part: Self::decode(&hit.local),
         };
-        let n = self.inst.normal(&r, &ph);
+        let n = self.inst.normal(ray, &ph);
         // Re-project the point onto the part it hit, in the glyph's local frame: a cap point
         // gets w exactly 0 or 1, a wall point the outline's own (u, v) at the hit's curve
         // parameter. The point is then on the surface up to the rounding of the placement map.
