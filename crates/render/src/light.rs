@@ -1,4 +1,5 @@
-//! Light sources (SFF "Lights" list): point, spot, extended sphere and planar lights.
+//! Light sources (SFF "Lights" list): point, spot, extended sphere and planar lights; their
+//! distance fall-off ([`Attenuation`]) and the sample spiral of sphere lights.
 
 use glam::DVec3;
 
@@ -63,6 +64,105 @@ pub fn spiral_turns(i: u32) -> f64 {
     (f64::from(i) * 0.618_033_988_749_895).fract()
 }
 
+/// Distance fall-off of lights with positive brightness:
+/// `min(1, 1 / (a + b · d / reference_distance))`, `d` the distance from the light.
+///
+/// RTrace's manual only says that positive brightness "attenuates with distance". The defaults
+/// (`a = 0.6`, `b = 0.85`, reference distance = the eye–look distance of the view, ambient factor
+/// 0.8) were fitted to the ground pixels of both reference pictures RTrace 8.4.2 rendered
+/// (`rtrace/reference/`, two scenes whose sizes differ by 4.5×), where they reproduce the
+/// original's values to 0.004 rms (about one 8-bit step). A reference distance of infinity turns
+/// the fall-off off.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Attenuation {
+    /// Constant term `a`.
+    pub a: f64,
+    /// Linear term `b`.
+    pub b: f64,
+    /// The distance that `d` is measured in, world units.
+    pub reference_distance: f64,
+}
+
+impl Default for Attenuation {
+    fn default() -> Self {
+        Attenuation {
+            a: 0.6,
+            b: 0.85,
+            reference_distance: f64::INFINITY,
+        }
+    }
+}
+
+impl Attenuation {
+    /// The RTrace-like fall-off for a view whose eye and look point are `gaze_distance` apart.
+    pub fn rtrace(gaze_distance: f64) -> Self {
+        Attenuation {
+            reference_distance: gaze_distance,
+            ..Default::default()
+        }
+    }
+
+    /// No fall-off at all.
+    pub fn none() -> Self {
+        Attenuation::default()
+    }
+
+    /// The fall-off factor at distance `d` from the light.
+    #[inline]
+    pub fn factor(&self, d: f64) -> f64 {
+        if self.reference_distance.is_finite() && self.reference_distance > 0.0 {
+            (1.0 / (self.a + self.b * d / self.reference_distance)).min(1.0)
+        } else {
+            1.0
+        }
+    }
+}
+
+/// The `(cos, sin)` of [`spiral_turns`] for every sample index of a world's sphere lights,
+/// computed once, and the per-point turn of the spiral.
+#[derive(Clone, Debug, Default)]
+pub struct SphereSpiral {
+    table: Vec<(f64, f64)>,
+}
+
+impl SphereSpiral {
+    /// The table for the largest sample count of the sphere lights among `lights`.
+    pub fn new(lights: &[Light]) -> Self {
+        let n = lights
+            .iter()
+            .filter(|l| matches!(l.kind, LightKind::Sphere { .. }))
+            .map(|l| l.sample_count())
+            .max()
+            .unwrap_or(0);
+        SphereSpiral {
+            table: (0..n)
+                .map(|i| (std::f64::consts::TAU * spiral_turns(i)).sin_cos())
+                .map(|(sin, cos)| (cos, sin))
+                .collect(),
+        }
+    }
+
+    /// The turn `(cos, sin)` of the spiral for a uniform random number `u` in `[0, 1)`.
+    #[inline]
+    pub fn turn(u: f64) -> (f64, f64) {
+        let (sin, cos) = (std::f64::consts::TAU * u).sin_cos();
+        (cos, sin)
+    }
+
+    /// Sample `i`'s longitude `(cos, sin)` on the spiral turned by `turn`; `(0, 0)` past the
+    /// table (a light that is not a sphere).
+    #[inline]
+    pub fn longitude(&self, i: u32, turn: (f64, f64)) -> (f64, f64) {
+        match self.table.get(i as usize) {
+            Some(&(c, s)) => {
+                let (cs, ss) = turn;
+                (c * cs - s * ss, s * cs + c * ss)
+            }
+            None => (0.0, 0.0),
+        }
+    }
+}
+
 impl Light {
     /// A light from SFF brightness numbers (a negative channel means no attenuation).
     pub fn new(position: DVec3, brightness: Rgb, kind: LightKind) -> Self {
@@ -120,6 +220,18 @@ impl Light {
                 let b = (iv as f64 + jv) / nv as f64;
                 self.position + u * a + v * b
             }
+        }
+    }
+
+    /// The factor of the light's colour at distance `d` under the world's fall-off: 1 for the
+    /// channels that do not attenuate.
+    #[inline]
+    pub fn falloff(&self, d: f64, attenuation: &Attenuation) -> Rgb {
+        // (A light without fall-off skips the fall-off's division.)
+        if self.attenuated == Rgb::ZERO {
+            Rgb::ONE
+        } else {
+            Rgb::ONE - self.attenuated * (1.0 - attenuation.factor(d))
         }
     }
 

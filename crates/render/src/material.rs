@@ -50,7 +50,8 @@ impl Surface {
         }
     }
 
-    /// The coefficients the integrator uses, derived once per hit.
+    /// The coefficients the shading uses. The integrator derives them once per material when it
+    /// is made ([`crate::integrator::Integrator::new`]), not at each hit.
     pub fn coefficients(&self) -> Coefficients {
         match *self {
             Surface::Phong {
@@ -102,7 +103,7 @@ impl Surface {
     }
 }
 
-/// Per-hit shading coefficients (all linear RGB factors).
+/// A material's shading coefficients (all linear RGB factors), read by [`crate::shading`].
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Coefficients {
     /// Diffuse reflectance (colour × diffuse factor); also scales the ambient light.

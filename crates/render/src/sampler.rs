@@ -5,8 +5,9 @@
 
 use crate::camera::{screen_x, screen_y, Camera};
 use crate::geometry::Ray;
-use crate::integrator::{hash64, Integrator, TraceState};
+use crate::integrator::{Integrator, TraceState};
 use crate::material::Rgb;
+use crate::random::hash64;
 
 /// Anti-aliasing settings.
 #[derive(Clone, Copy, Debug, PartialEq)]

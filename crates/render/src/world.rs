@@ -2,7 +2,7 @@
 
 use crate::accel::Bvh;
 use crate::camera::Camera;
-use crate::light::Light;
+use crate::light::{Attenuation, Light};
 use crate::material::{Material, Rgb};
 use crate::shape::Shape;
 
@@ -21,7 +21,7 @@ pub struct World {
     /// All shapes.
     pub root: Bvh,
     /// Distance fall-off of lights with positive brightness.
-    pub attenuation: crate::integrator::Attenuation,
+    pub attenuation: Attenuation,
 }
 
 impl World {

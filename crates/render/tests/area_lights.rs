@@ -9,8 +9,8 @@
 use glam::DVec3;
 use prismtext_render::accel::Bvh;
 use prismtext_render::geometry::Ray;
-use prismtext_render::integrator::{Attenuation, Integrator, TraceOptions, TraceState};
-use prismtext_render::light::{Light, LightKind};
+use prismtext_render::integrator::{Integrator, TraceOptions, TraceState};
+use prismtext_render::light::{Attenuation, Light, LightKind};
 use prismtext_render::material::{Material, Rgb, Surface};
 use prismtext_render::shape::{MaterialId, Polygon, Shape, Sphere};
 use prismtext_render::{Camera, World};

@@ -13,7 +13,7 @@ use kurbo::{ParamCurve, Point};
 use prismtext_ppf::{FillRule, Font, Glyph, Segment};
 use prismtext_prism::{Placement, PreparedFigure, PrismInstance};
 use prismtext_render::accel::Bvh;
-use prismtext_render::integrator::Attenuation;
+use prismtext_render::light::Attenuation;
 use prismtext_render::material::{Material, Rgb, Surface};
 use prismtext_render::sampler::AaOptions;
 use prismtext_render::shape::{GlyphPrism, MaterialId, Shape};

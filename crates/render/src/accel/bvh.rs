@@ -10,7 +10,7 @@ use super::build::{build_node, BuildPrim, Node2};
 use super::wide::{collapse, f32_down, f32_up, Node4, WideRay, EMPTY};
 use super::{union_crossings, Nearest};
 use crate::geometry::{Aabb, Ray};
-use crate::shape::{Hit, LocalSurface, MaterialId, Occlusion, Shape};
+use crate::shape::{Hit, Occlusion, Shape};
 
 /// Traversal stack depth; deeper trees (degenerate input) recurse instead.
 const STACK: usize = 64;
@@ -227,14 +227,6 @@ impl Shape for Bvh {
 
     fn contains(&self, p: DVec3) -> bool {
         self.prims.iter().any(|s| s.contains(p))
-    }
-
-    fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
-        hit.leaf.surface(ray, hit)
-    }
-
-    fn material(&self) -> MaterialId {
-        MaterialId::default()
     }
 
     fn memory_bytes(&self) -> usize {

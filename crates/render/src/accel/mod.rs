@@ -1,5 +1,7 @@
-//! Acceleration structures: a BVH over any shapes ([`Bvh`]), itself a shape, so BVHs nest;
-//! and light buffers ([`LightBuffer`]) for shadow rays toward point and spot lights.
+//! Acceleration structures. [`SceneAccel`] is the one interface the integrator uses: nearest
+//! hits and shadow queries, answered by a BVH over any shapes ([`Bvh`], itself a shape, so
+//! BVHs nest) or by light buffers ([`LightBuffer`]) over its members for camera rays and shadow
+//! rays toward point and spot lights.
 //!
 //! (A uniform 2D grid over the glyphs of a text block was tried instead of BVH leaves: the
 //! same glyph tests, fewer instructions, 5–20% slower in wall time; see the render README.)
@@ -7,10 +9,12 @@
 mod build;
 mod bvh;
 mod light_buffer;
+mod scene;
 mod wide;
 
 pub use bvh::Bvh;
 pub use light_buffer::LightBuffer;
+pub use scene::{Buffers, SceneAccel, ShadowCache};
 
 use crate::geometry::Ray;
 use crate::shape::Hit;
@@ -55,23 +59,7 @@ impl<'a> Nearest<'a> {
             }
         };
         if better {
-            // Field by field through `black_box`: the callee stored the hit in 8-byte pieces,
-            // and the 16-byte moves of a plain copy (LLVM merges field copies back into them)
-            // cannot be forwarded from those stores and stall.
-            use std::hint::black_box as opaque;
-            self.best = Some(Hit {
-                t: opaque(h.t),
-                entering: h.entering,
-                flipped: h.flipped,
-                leaf: opaque(h.leaf),
-                xf: opaque(h.xf),
-                local: crate::shape::LocalHit {
-                    a: h.local.a,
-                    b: h.local.b,
-                    u: opaque(h.local.u),
-                    v: opaque(h.local.v),
-                },
-            });
+            self.best = Some(h);
         }
     }
 

@@ -184,7 +184,7 @@ pub fn build_world(
         lights,
         materials,
         root: Bvh::new(shapes),
-        attenuation: crate::integrator::Attenuation::rtrace((v.look - v.eye).length()),
+        attenuation: crate::light::Attenuation::rtrace((v.look - v.eye).length()),
     };
     Ok((world, report))
 }

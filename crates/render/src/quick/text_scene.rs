@@ -8,7 +8,7 @@ use glam::DVec3;
 use crate::accel::Bvh;
 use crate::camera::Camera;
 use crate::geometry::Aabb;
-use crate::integrator::Attenuation;
+use crate::light::Attenuation;
 use crate::light::{Light, LightKind};
 use crate::material::{Material, Rgb, Surface};
 use crate::shape::{GlyphPrism, MaterialId, Polygon, Shape};

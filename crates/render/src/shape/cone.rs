@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::{Hit, LocalHit, LocalSurface, MaterialId, Shape};
+use super::{Hit, Leaf, LocalHit, LocalSurface, MaterialId, Shape};
 use crate::geometry::{robust, Aabb, Ray};
 
 /// An open truncated cone from `base` (radius `rb`) to `apex` (radius `ra`); equal radii give a
@@ -136,6 +136,12 @@ impl Shape for Cone {
         false
     }
 
+    fn memory_bytes(&self) -> usize {
+        std::mem::size_of::<Self>()
+    }
+}
+
+impl Leaf for Cone {
     fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
         // Re-project onto the surface along the radial direction: the quadratic's root can be
         // off by much more than an ulp for grazing rays (b² - ac cancels), the projected point
@@ -165,9 +171,5 @@ impl Shape for Cone {
 
     fn material(&self) -> MaterialId {
         self.material
-    }
-
-    fn memory_bytes(&self) -> usize {
-        std::mem::size_of::<Self>()
     }
 }

@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::{Hit, LocalSurface, MaterialId, Shape};
+use super::{Hit, Shape};
 use crate::geometry::{Aabb, Ray};
 
 /// The boolean operation of a CSG node.
@@ -126,15 +126,6 @@ impl Shape for Csg {
 
     fn contains(&self, p: DVec3) -> bool {
         self.op.combine(self.a.contains(p), self.b.contains(p))
-    }
-
-    fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
-        // Hits name the operands' leaves; never reached.
-        self.a.surface(ray, hit)
-    }
-
-    fn material(&self) -> MaterialId {
-        self.a.material()
     }
 
     fn memory_bytes(&self) -> usize {

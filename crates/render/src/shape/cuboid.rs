@@ -2,10 +2,10 @@
 
 use glam::DVec3;
 
-use super::{Hit, LocalHit, LocalSurface, MaterialId, Shape};
+use super::{CuboidFace, Hit, Leaf, LocalHit, LocalSurface, MaterialId, Shape};
 use crate::geometry::{robust, Aabb, Ray};
 
-/// An axis-aligned box in object space. `LocalHit::a` holds the face: axis * 2 + (1 if max).
+/// An axis-aligned box in object space; its hits carry their face ([`LocalHit::Face`]).
 #[derive(Clone, Debug)]
 pub struct Cuboid {
     min: DVec3,
@@ -25,11 +25,14 @@ impl Cuboid {
 
     /// Entry and exit parameters with their faces.
     #[inline]
-    fn slabs(&self, ray: &Ray) -> Option<((f64, u32), (f64, u32))> {
+    fn slabs(&self, ray: &Ray) -> Option<((f64, CuboidFace), (f64, CuboidFace))> {
         let mut t0 = f64::NEG_INFINITY;
         let mut t1 = f64::INFINITY;
-        let mut f0 = 0;
-        let mut f1 = 0;
+        let mut f0 = CuboidFace {
+            axis: 0,
+            is_max: false,
+        };
+        let mut f1 = f0;
         for k in 0..3 {
             let o = ray.origin[k];
             let d = ray.dir[k];
@@ -41,7 +44,14 @@ impl Cuboid {
             }
             let inv = 1.0 / d;
             let (mut a, mut b) = ((self.min[k] - o) * inv, (self.max[k] - o) * inv);
-            let (mut fa, mut fb) = (k as u32 * 2, k as u32 * 2 + 1);
+            let axis = k as u8;
+            let (mut fa, mut fb) = (
+                CuboidFace {
+                    axis,
+                    is_max: false,
+                },
+                CuboidFace { axis, is_max: true },
+            );
             if a > b {
                 std::mem::swap(&mut a, &mut b);
                 std::mem::swap(&mut fa, &mut fb);
@@ -66,17 +76,8 @@ impl Shape for Cuboid {
 
     fn intersect<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit<'a>> {
         let ((t0, f0), (t1, f1)) = self.slabs(ray)?;
-        let hit = |t, entering, face| {
-            Hit::new(
-                t,
-                entering,
-                self as &dyn Shape,
-                LocalHit {
-                    a: face,
-                    ..Default::default()
-                },
-            )
-        };
+        let hit =
+            |t, entering, face| Hit::new(t, entering, self as &dyn Leaf, LocalHit::Face(face));
         if t0 > t_min && t0 < t_max {
             Some(hit(t0, true, f0))
         } else if t1 > t_min && t1 < t_max {
@@ -90,15 +91,7 @@ impl Shape for Cuboid {
         if let Some(((t0, f0), (t1, f1))) = self.slabs(ray) {
             for (t, entering, face) in [(t0, true, f0), (t1, false, f1)] {
                 if t > t_min && t < t_max {
-                    out.push(Hit::new(
-                        t,
-                        entering,
-                        self,
-                        LocalHit {
-                            a: face,
-                            ..Default::default()
-                        },
-                    ));
+                    out.push(Hit::new(t, entering, self, LocalHit::Face(face)));
                 }
             }
         }
@@ -108,9 +101,17 @@ impl Shape for Cuboid {
         p.cmpge(self.min).all() && p.cmple(self.max).all()
     }
 
+    fn memory_bytes(&self) -> usize {
+        std::mem::size_of::<Self>()
+    }
+}
+
+impl Leaf for Cuboid {
     fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
-        let axis = (hit.local.a / 2) as usize;
-        let is_max = hit.local.a % 2 == 1;
+        let LocalHit::Face(CuboidFace { axis, is_max }) = hit.local else {
+            unreachable!("a cuboid's hits carry their face")
+        };
+        let axis = usize::from(axis);
         let mut p = ray.at(hit.t);
         let mut p_err = robust::ray_point_error(ray, hit.t, robust::gamma(3));
         // The face coordinate is known exactly.
@@ -132,9 +133,5 @@ impl Shape for Cuboid {
 
     fn material(&self) -> MaterialId {
         self.material
-    }
-
-    fn memory_bytes(&self) -> usize {
-        std::mem::size_of::<Self>()
     }
 }

@@ -6,16 +6,14 @@ use std::sync::Arc;
 use glam::DVec3;
 use prismtext_prism::{HitPart, PreparedFigure, PrismInstance};
 
-use super::{Hit, LocalHit, LocalSurface, MaterialId, Shape};
+use super::{Hit, Leaf, LocalHit, LocalSurface, MaterialId, Shape};
 use crate::geometry::{robust, Aabb, Ray};
 
 /// Relative tolerance of the prism core's roots, as a fraction of the glyph's size: the spawn
 /// offset of secondary rays covers it, so they never find the wall they leave.
 const GLYPH_REL_TOLERANCE: f64 = 1e-9;
 
-/// A placed glyph prism. `LocalHit` encoding of the prism's [`HitPart`]:
-/// `a = 0` base cap, `a = 1` top cap, `a = 2 + 4 * contour` side wall with `b = element` and
-/// `u = curve parameter`.
+/// A placed glyph prism; its hits carry the prism's [`HitPart`] ([`LocalHit::Prism`]).
 pub struct GlyphPrism {
     inst: PrismInstance,
     material: MaterialId,
@@ -47,40 +45,8 @@ impl GlyphPrism {
         self.inst.figure()
     }
 
-    fn encode(part: HitPart) -> LocalHit {
-        match part {
-            HitPart::BaseCap => LocalHit::default(),
-            HitPart::TopCap => LocalHit {
-                a: 1,
-                ..Default::default()
-            },
-            HitPart::Side {
-                contour,
-                element,
-                param,
-            } => LocalHit {
-                a: 2 + 4 * contour,
-                b: element,
-                u: param,
-                v: 0.0,
-            },
-        }
-    }
-
-    fn decode(local: &LocalHit) -> HitPart {
-        match local.a {
-            0 => HitPart::BaseCap,
-            1 => HitPart::TopCap,
-            a => HitPart::Side {
-                contour: (a - 2) / 4,
-                element: local.b,
-                param: local.u,
-            },
-        }
-    }
-
     fn wrap<'a>(&'a self, h: prismtext_prism::Hit) -> Hit<'a> {
-        Hit::new(h.t, h.entering, self, Self::encode(h.part))
+        Hit::new(h.t, h.entering, self, LocalHit::Prism(h.part))
     }
 }
 
@@ -109,13 +75,23 @@ impl Shape for GlyphPrism {
         self.inst.contains(p)
     }
 
+    fn memory_bytes(&self) -> usize {
+        // The figure is shared: counted once per font glyph by the text builder.
+        std::mem::size_of::<Self>()
+    }
+}
+
+impl Leaf for GlyphPrism {
     fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
         let ph = prismtext_prism::Hit {
             t: hit.t,
             // CSG rewrites `entering` for the combined solid; the prism's own flag is that
             // one undone by the flip.
             entering: hit.entering ^ hit.flipped,
-            part: Self::decode(&hit.local),
+            part: match hit.local {
+                LocalHit::Prism(part) => part,
+                _ => unreachable!("a glyph's hits carry their prism part"),
+            },
         };
         let n = self.inst.normal(ray, &ph);
         // Re-project the point onto the part it hit, in the glyph's local frame: a cap point
@@ -155,10 +131,5 @@ impl Shape for GlyphPrism {
 
     fn material(&self) -> MaterialId {
         self.material
-    }
-
-    fn memory_bytes(&self) -> usize {
-        // The figure is shared: counted once per font glyph by the text builder.
-        std::mem::size_of::<Self>()
     }
 }

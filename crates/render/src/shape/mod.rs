@@ -1,13 +1,15 @@
 //! The shape contract and every primitive, one file each.
 //!
-//! A [`Shape`] answers the cheap questions first: [`Shape::intersect`] returns a small [`Hit`]
-//! (distance, entering flag, which leaf, a few leaf-specific numbers), and only the nearest hit
-//! is turned into a full [`SurfacePoint`] (point, error bound, normals, material) through
-//! [`Hit::surface`]. CSG needs every crossing of a ray with a solid: [`Shape::intersect_all`].
-//! Aggregates (the BVH, CSG nodes, transforms) are shapes too, so the integrator holds one
-//! shape and does not care what is inside.
+//! Two traits. Every primitive and aggregate is a [`Shape`]: it answers the ray queries, the
+//! cheap ones first: [`Shape::intersect`] returns a small [`Hit`] (distance, entering flag,
+//! which leaf, the leaf's typed [`LocalHit`] payload); CSG needs every crossing of a ray with a
+//! solid: [`Shape::intersect_all`]. Aggregates (the BVH, CSG nodes, transforms) are shapes, so
+//! they nest. Only a primitive is a [`Leaf`]: hits name leaves, never aggregates, and only the
+//! nearest hit is turned into a full [`SurfacePoint`] (point, error bound, normals, material)
+//! through [`Hit::surface`], which asks the leaf.
 
 use glam::DVec3;
+use prismtext_prism::HitPart;
 
 use crate::geometry::{robust, Aabb, Affine, Ray};
 
@@ -35,18 +37,33 @@ pub use triangle::Triangle;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct MaterialId(pub u32);
 
-/// Leaf-specific numbers a shape keeps in a [`Hit`] to compute its surface later (a face index,
-/// barycentric coordinates, a prism part...). Each shape documents its own use.
+/// What a leaf keeps in a [`Hit`] to compute its surface later, one variant per kind of leaf
+/// that needs more than the point.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct LocalHit {
-    /// First integer (shape-defined).
-    pub a: u32,
-    /// Second integer (shape-defined).
-    pub b: u32,
-    /// First real (shape-defined).
-    pub u: f64,
-    /// Second real (shape-defined).
-    pub v: f64,
+pub enum LocalHit {
+    /// Nothing: the point says everything (spheres, cones, polygons).
+    #[default]
+    None,
+    /// A [`Cuboid`]'s face.
+    Face(CuboidFace),
+    /// A [`Triangle`]'s barycentric coordinates: the weights of its second and third vertex.
+    Barycentric {
+        /// Weight of the second vertex.
+        u: f64,
+        /// Weight of the third vertex.
+        v: f64,
+    },
+    /// The part of a [`GlyphPrism`] hit.
+    Prism(HitPart),
+}
+
+/// A face of a [`Cuboid`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CuboidFace {
+    /// The axis the face is perpendicular to (0, 1, 2).
+    pub axis: u8,
+    /// The face at the box's largest coordinate on that axis (else its smallest).
+    pub is_max: bool,
 }
 
 /// The cheap result of a ray query.
@@ -60,7 +77,7 @@ pub struct Hit<'a> {
     /// difference): its outward normal is reversed.
     pub flipped: bool,
     /// The leaf that produced the hit and computes its surface.
-    pub leaf: &'a dyn Shape,
+    pub leaf: &'a dyn Leaf,
     /// The leaf's object-to-world transform, when it has one (transforms are flattened at
     /// build time so that at most one lies between the world and a leaf).
     pub xf: Option<&'a Affine>,
@@ -81,7 +98,7 @@ impl std::fmt::Debug for Hit<'_> {
 
 impl<'a> Hit<'a> {
     /// A hit of `leaf` with no transform and no flip.
-    pub fn new(t: f64, entering: bool, leaf: &'a dyn Shape, local: LocalHit) -> Self {
+    pub fn new(t: f64, entering: bool, leaf: &'a dyn Leaf, local: LocalHit) -> Self {
         Hit {
             t,
             entering,
@@ -178,9 +195,9 @@ pub struct SurfacePoint {
     pub material: MaterialId,
 }
 
-/// The contract of every primitive and aggregate.
+/// The ray queries of every primitive and aggregate.
 pub trait Shape: Send + Sync {
-    /// A conservative world-space (for a leaf: its own space) bounding box.
+    /// A conservative bounding box in the space of the rays it is asked about (its parent's).
     fn bounds(&self) -> Aabb;
 
     /// The nearest hit with `t` in `(t_min, t_max)`.
@@ -208,24 +225,27 @@ pub trait Shape: Send + Sync {
     /// Whether a point lies inside the solid (always false for open surfaces).
     fn contains(&self, p: DVec3) -> bool;
 
-    /// Surface details of a hit this leaf produced; `ray` is in the leaf's own space.
-    /// Aggregates never produce hits naming themselves, so they may return anything.
-    fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface;
-
-    /// The leaf's material (aggregates: the default material, never used).
-    fn material(&self) -> MaterialId;
-
     /// Bytes of memory owned by this shape (shared data counted by its owner).
     fn memory_bytes(&self) -> usize;
-
-    /// Whether this is a flat leaf (a polygon or triangle): a ray leaving its surface cannot
-    /// meet it again.
-    fn is_flat(&self) -> bool {
-        false
-    }
 
     /// Number of leaf primitives inside (1 for a leaf).
     fn leaf_count(&self) -> usize {
         1
+    }
+}
+
+/// A primitive: the hits it produces name it, and it turns them into surface points.
+pub trait Leaf: Shape {
+    /// Surface details of a hit this leaf produced (its [`Hit::local`] is this leaf's own
+    /// variant); `ray` is in the leaf's own space.
+    fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface;
+
+    /// The leaf's material.
+    fn material(&self) -> MaterialId;
+
+    /// Whether the leaf is flat (a polygon or triangle): a ray leaving its surface cannot meet
+    /// it again.
+    fn is_flat(&self) -> bool {
+        false
     }
 }

@@ -2,7 +2,7 @@
 
 use glam::{DVec2, DVec3};
 
-use super::{Hit, LocalHit, LocalSurface, MaterialId, Shape};
+use super::{Hit, Leaf, LocalHit, LocalSurface, MaterialId, Shape};
 use crate::geometry::{robust, Aabb, Ray};
 
 /// A planar polygon with any number of vertices (even-odd inside rule, so self-intersecting
@@ -173,6 +173,17 @@ impl Shape for Polygon {
         false
     }
 
+    fn memory_bytes(&self) -> usize {
+        std::mem::size_of::<Self>()
+            + self.verts2.capacity() * std::mem::size_of::<DVec2>()
+            + self
+                .convex
+                .as_ref()
+                .map_or(0, |e| e.capacity() * std::mem::size_of::<Edge2>())
+    }
+}
+
+impl Leaf for Polygon {
     fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
         // Re-project onto the plane (the division for t loses digits for grazing rays).
         let p = ray.at(hit.t);
@@ -192,15 +203,6 @@ impl Shape for Polygon {
 
     fn is_flat(&self) -> bool {
         true
-    }
-
-    fn memory_bytes(&self) -> usize {
-        std::mem::size_of::<Self>()
-            + self.verts2.capacity() * std::mem::size_of::<DVec2>()
-            + self
-                .convex
-                .as_ref()
-                .map_or(0, |e| e.capacity() * std::mem::size_of::<Edge2>())
     }
 }
 

@@ -2,7 +2,7 @@
 
 use glam::DVec3;
 
-use super::{Hit, LocalHit, LocalSurface, MaterialId, Shape};
+use super::{Hit, Leaf, LocalHit, LocalSurface, MaterialId, Shape};
 use crate::geometry::{robust, Aabb, Ray};
 
 /// A sphere by centre and radius, object units.
@@ -80,6 +80,12 @@ impl Shape for Sphere {
         (p - self.center).length_squared() <= self.radius * self.radius
     }
 
+    fn memory_bytes(&self) -> usize {
+        std::mem::size_of::<Self>()
+    }
+}
+
+impl Leaf for Sphere {
     fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
         // Re-project onto the sphere: the projected point is accurate to a few ulps of its own
         // magnitude, whatever the error of t.
@@ -99,9 +105,5 @@ impl Shape for Sphere {
 
     fn material(&self) -> MaterialId {
         self.material
-    }
-
-    fn memory_bytes(&self) -> usize {
-        std::mem::size_of::<Self>()
     }
 }

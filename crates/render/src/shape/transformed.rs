@@ -3,7 +3,7 @@
 
 use glam::DVec3;
 
-use super::{Hit, LocalSurface, MaterialId, Shape};
+use super::{Hit, Shape};
 use crate::geometry::{Aabb, Affine, Ray};
 
 /// `inner` seen through `xf`. The builder flattens transforms so that `inner` never contains
@@ -51,15 +51,6 @@ impl Shape for Transformed {
 
     fn contains(&self, p: DVec3) -> bool {
         self.inner.contains(self.xf.inv_point(p))
-    }
-
-    fn surface(&self, ray: &Ray, hit: &Hit) -> LocalSurface {
-        // Never named by a hit (hits name the inner leaf); delegate for completeness.
-        self.inner.surface(&self.xf.inv_ray(ray), hit)
-    }
-
-    fn material(&self) -> MaterialId {
-        self.inner.material()
     }
 
     fn memory_bytes(&self) -> usize {

@@ -3,11 +3,11 @@
 
 use glam::DVec3;
 
-use super::{Hit, LocalHit, LocalSurface, MaterialId, Shape};
+use super::{Hit, Leaf, LocalHit, LocalSurface, MaterialId, Shape};
 use crate::geometry::{robust, Aabb, Ray};
 
-/// A triangle; the shading normal interpolates the vertex normals. `LocalHit::u`, `v` hold the
-/// barycentric coordinates of vertices 1 and 2.
+/// A triangle; the shading normal interpolates the vertex normals. its hits carry their
+/// barycentric coordinates ([`LocalHit::Barycentric`]).
 #[derive(Clone, Debug)]
 pub struct Triangle {
     p: [DVec3; 3],
@@ -83,11 +83,7 @@ impl Shape for Triangle {
                 t,
                 self.ng.dot(ray.dir) < 0.0,
                 self,
-                LocalHit {
-                    u,
-                    v,
-                    ..Default::default()
-                },
+                LocalHit::Barycentric { u, v },
             )
         })
     }
@@ -100,8 +96,16 @@ impl Shape for Triangle {
         false
     }
 
+    fn memory_bytes(&self) -> usize {
+        std::mem::size_of::<Self>()
+    }
+}
+
+impl Leaf for Triangle {
     fn surface(&self, _ray: &Ray, hit: &Hit) -> LocalSurface {
-        let (u, v) = (hit.local.u, hit.local.v);
+        let LocalHit::Barycentric { u, v } = hit.local else {
+            unreachable!("a triangle's hits carry their barycentric coordinates")
+        };
         let w = 1.0 - u - v;
         // The barycentric point is on the triangle's plane up to a few ulps of the vertices.
         let p = self.p[0] * w + self.p[1] * u + self.p[2] * v;
@@ -128,9 +132,5 @@ impl Shape for Triangle {
 
     fn is_flat(&self) -> bool {
         true
-    }
-
-    fn memory_bytes(&self) -> usize {
-        std::mem::size_of::<Self>()
     }
 }
