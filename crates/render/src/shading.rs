@@ -23,10 +23,7 @@ pub struct Facing {
 #[inline]
 pub fn facing(ng: DVec3, ns: DVec3, dir: DVec3) -> Facing {
     let from_outside = ng.dot(dir) < 0.0;
-    // By a sign factor rather than a select: a select copies the vectors through memory
-    // whole, just after `surface` stored them in pieces (a store-forwarding stall).
-    let side = if from_outside { 1.0 } else { -1.0 };
-    let (ng, mut ns) = (ng * side, ns * side);
+    let (ng, mut ns) = if from_outside { (ng, ns) } else { (-ng, -ns) };
     if ns.dot(dir) > 0.0 {
         ns = ng;
     }

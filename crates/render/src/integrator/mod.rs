@@ -88,10 +88,7 @@ impl<'w> Integrator<'w> {
         st: &mut TraceState<'w>,
     ) -> Rgb {
         let world = self.world;
-        let hit = self.accel.intersect(ray);
-        // By reference: the callee wrote the hit in pieces, and a copy would reload it whole
-        // (a store-forwarding stall on every camera ray).
-        let Some(hit) = &hit else {
+        let Some(hit) = self.accel.intersect(ray) else {
             return world.background;
         };
         // A flat leaf cannot shadow its own surface: shadow rays need not test it. (Asked

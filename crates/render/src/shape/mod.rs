@@ -131,14 +131,16 @@ impl<'a> Hit<'a> {
                 }
             }
         };
-        // Straight from the leaf's answer to the result, flipped by a sign factor: a select
-        // made the compiler shuffle all twelve numbers through the stack.
-        let sign = if self.flipped { -1.0 } else { 1.0 };
+        let (ng, ns) = if self.flipped {
+            (-s.ng, -s.ns)
+        } else {
+            (s.ng, s.ns)
+        };
         SurfacePoint {
             p: s.p,
             p_err: s.p_err,
-            ng: s.ng * sign,
-            ns: s.ns * sign,
+            ng,
+            ns,
             material: self.leaf.material(),
         }
     }
