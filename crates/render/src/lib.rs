@@ -6,6 +6,12 @@
 //! saved as PNG or PPM. [`quick`] builds the generated scenes of `prismtext text` and
 //! `prismtext sheet`.
 //!
+//! Layers of the tracing, each using only those below it: [`sampler`] (rays per pixel) →
+//! [`integrator`] (which rays to trace) → [`shading`] (what a surface does with light, from
+//! [`material`] coefficients and [`light`]s) and [`accel::SceneAccel`] (how a ray finds the
+//! geometry) → [`shape`] (the [`shape::Shape`] queries and [`shape::Leaf`] surfaces) →
+//! [`geometry`] (rays, boxes, transforms, robust offsets).
+//!
 //! Frames and units: world space is the scene's space; colours are linear RGB factors written
 //! directly by default ([`picture::Encoding::Direct`], as RTrace does).
 

@@ -294,7 +294,9 @@ impl LightBuffer {
     /// The members whose boxes can be seen from the light in the direction of `p`, each with a
     /// lower bound on the squared distance of its box's points seen that way: the cell's own,
     /// in increasing bound, and the face's wide members; `None` at the light itself (no
-    /// direction: every member may block).
+    /// direction: every member may block). Always inlined, like [`LightBuffer::members_along`]
+    /// and `cell_index`: with plain `inline` the three cost +2.6% instructions on the benchmark
+    /// (callgrind).
     #[inline(always)]
     pub fn members_toward(&self, p: DVec3) -> Option<(&[Entry], &[Entry])> {
         self.members_along(p - self.position)

@@ -143,7 +143,7 @@ pub(super) struct WideRay {
 const EXIT_PAD: f32 = 4.0 * f32::EPSILON;
 
 impl WideRay {
-    #[inline(always)]
+    #[inline]
     pub fn new(ray: &Ray) -> Self {
         let mut lo = [Vec4::ZERO; 3];
         let mut hi = [Vec4::ZERO; 3];
@@ -171,7 +171,7 @@ impl WideRay {
     }
 
     /// Entry distances of the four lanes into `(t_min, t_max)`, `f32::INFINITY` for a miss.
-    #[inline(always)]
+    #[inline]
     pub fn test(&self, n: &Node4, t_min: f32, t_max: f32) -> [f32; 4] {
         let mut tn = Vec4::splat(t_min);
         let mut tf = Vec4::splat(t_max);

@@ -46,7 +46,8 @@ pub fn spawn(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> Ray {
     Ray::new(offset_origin(p, p_err, ng, dir), dir)
 }
 
-/// The offset origin used by [`spawn`].
+/// The offset origin used by [`spawn`]. Always inlined, with `away`: plain `inline` costs
+/// +0.6% instructions on the benchmark (callgrind).
 #[inline(always)]
 pub fn offset_origin(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> DVec3 {
     let d = ng.abs().dot(p_err);
@@ -56,8 +57,6 @@ pub fn offset_origin(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> DVec3 {
     }
     let o = p + offset;
     // Round away from p so that the addition's own rounding cannot pull the origin back.
-    // Per component, unrolled: a loop kept this out of line, and its result went through
-    // memory in pieces (a store-forwarding stall at every shadow ray).
     DVec3::new(
         away(o.x, offset.x),
         away(o.y, offset.y),

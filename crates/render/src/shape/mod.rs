@@ -158,7 +158,8 @@ pub enum Occlusion<'a> {
 }
 
 impl<'a> Occlusion<'a> {
-    /// The leaf that blocks the ray, `shape` being the one asked.
+    /// The shape that blocks the ray, `shape` being the one asked: a member of an aggregate
+    /// (a primitive, or a CSG node or transform as a whole), or `shape` itself.
     #[inline]
     pub fn blocker(self, shape: &'a dyn Shape) -> Option<&'a dyn Shape> {
         match self {
