@@ -6,6 +6,12 @@
 //! saved as PNG or PPM. [`quick`] builds the generated scenes of `prismtext text` and
 //! `prismtext sheet`.
 //!
+//! Layers of the tracing, each using only those below it: [`sampler`] (rays per pixel) →
+//! [`integrator`] (which rays to trace) → [`shading`] (what a surface does with light, from
+//! [`material`] coefficients and [`light`]s) and [`accel::SceneAccel`] (how a ray finds the
+//! geometry) → [`shape`] (the [`shape::Shape`] queries and [`shape::Leaf`] surfaces) →
+//! [`geometry`] (rays, boxes, transforms, robust offsets).
+//!
 //! Frames and units: world space is the scene's space; colours are linear RGB factors written
 //! directly by default ([`picture::Encoding::Direct`], as RTrace does).
 
@@ -19,8 +25,10 @@ pub mod light;
 pub mod material;
 pub mod picture;
 pub mod quick;
+pub mod random;
 mod render;
 pub mod sampler;
+pub mod shading;
 pub mod shape;
 pub mod text;
 mod world;

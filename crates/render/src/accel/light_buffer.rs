@@ -38,6 +38,7 @@ use glam::DVec3;
 use crate::geometry::{Aabb, Ray};
 use crate::shape::{Hit, Shape};
 
+use super::wide::f32_down;
 use super::Nearest;
 
 /// Padding of the projected rectangles, face units.
@@ -219,7 +220,7 @@ impl LightBuffer {
                     let bound = (z_min * z_min * (1.0 + min2(i0, i1) + min2(j0, j1))).max(near2);
                     face_wide.push(Entry {
                         id: m,
-                        near2: round_down(bound * (1.0 - 1e-9)),
+                        near2: f32_down(bound * (1.0 - 1e-9)),
                     });
                     continue;
                 }
@@ -267,7 +268,7 @@ impl LightBuffer {
                     start[c] -= 1;
                     entries[start[c] as usize] = Entry {
                         id: r.member,
-                        near2: round_down(bound),
+                        near2: f32_down(bound),
                     };
                 }
             }
@@ -293,7 +294,9 @@ impl LightBuffer {
     /// The members whose boxes can be seen from the light in the direction of `p`, each with a
     /// lower bound on the squared distance of its box's points seen that way: the cell's own,
     /// in increasing bound, and the face's wide members; `None` at the light itself (no
-    /// direction: every member may block).
+    /// direction: every member may block). Always inlined, like [`LightBuffer::members_along`]
+    /// and `cell_index`: with plain `inline` the three cost +2.6% instructions on the benchmark
+    /// (callgrind).
     #[inline(always)]
     pub fn members_toward(&self, p: DVec3) -> Option<(&[Entry], &[Entry])> {
         self.members_along(p - self.position)
@@ -351,7 +354,8 @@ impl LightBuffer {
                 // Padded: the squared distances round.
                 let reach2 = (ray.origin - self.position).length_squared() * (1.0 + 1e-9);
                 let inv = DVec3::ONE / ray.dir;
-                // (Plain loops and a macro: closures and iterator chains were not inlined.)
+                // A macro, not a closure: with a closure LLVM keeps the member's two calls out
+                // of line (+3.1% instructions on the benchmark, callgrind).
                 macro_rules! try_member {
                     ($i:expr) => {
                         let m = members[$i as usize].as_ref();
@@ -412,7 +416,8 @@ impl LightBuffer {
         // The search limit and its squared distance change only with the best hit.
         let mut limit = t_max;
         let mut reach2 = limit * limit * len2;
-        // (A macro, not a closure: LLVM did not inline the closure's two calls.)
+        // A macro, not a closure: with a closure LLVM keeps the member's two calls out of line
+        // (+3.1% instructions on the benchmark, callgrind, with `try_member` above).
         macro_rules! visit {
             ($i:expr) => {
                 let i = $i as usize;
@@ -444,17 +449,6 @@ impl LightBuffer {
     #[inline]
     pub fn starts_here(&self, ray: &Ray) -> bool {
         ray.origin == self.position
-    }
-}
-
-/// The largest f32 not above `x`, for finite `x >= 0` (a positive f32's successor and
-/// predecessor are its bit pattern plus and minus one).
-fn round_down(x: f64) -> f32 {
-    let f = x as f32;
-    if f64::from(f) > x {
-        f32::from_bits(f.to_bits() - 1)
-    } else {
-        f
     }
 }
 

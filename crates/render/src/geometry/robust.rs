@@ -46,7 +46,8 @@ pub fn spawn(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> Ray {
     Ray::new(offset_origin(p, p_err, ng, dir), dir)
 }
 
-/// The offset origin used by [`spawn`].
+/// The offset origin used by [`spawn`]. Always inlined, with `away`: plain `inline` costs
+/// +0.6% instructions on the benchmark (callgrind).
 #[inline(always)]
 pub fn offset_origin(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> DVec3 {
     let d = ng.abs().dot(p_err);
@@ -56,8 +57,6 @@ pub fn offset_origin(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> DVec3 {
     }
     let o = p + offset;
     // Round away from p so that the addition's own rounding cannot pull the origin back.
-    // Per component, unrolled: a loop kept this out of line, and its result went through
-    // memory in pieces (a store-forwarding stall at every shadow ray).
     DVec3::new(
         away(o.x, offset.x),
         away(o.y, offset.y),
@@ -69,9 +68,9 @@ pub fn offset_origin(p: DVec3, p_err: DVec3, ng: DVec3, dir: DVec3) -> DVec3 {
 #[inline(always)]
 fn away(x: f64, offset: f64) -> f64 {
     if offset > 0.0 {
-        next_up(x)
+        x.next_up()
     } else if offset < 0.0 {
-        next_down(x)
+        x.next_down()
     } else {
         x
     }
@@ -85,37 +84,9 @@ pub fn spawn_to(p: DVec3, p_err: DVec3, ng: DVec3, target: DVec3) -> (Ray, f64) 
     (Ray::new(o, target - o), 1.0 - 1e-9)
 }
 
-/// The next representable f64 above `x`.
-#[inline]
-pub fn next_up(x: f64) -> f64 {
-    if x.is_nan() || x == f64::INFINITY {
-        return x;
-    }
-    if x == 0.0 {
-        return f64::from_bits(1);
-    }
-    let b = x.to_bits();
-    f64::from_bits(if x > 0.0 { b + 1 } else { b - 1 })
-}
-
-/// The next representable f64 below `x`.
-#[inline]
-pub fn next_down(x: f64) -> f64 {
-    -next_up(-x)
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn next_up_down_are_adjacent() {
-        for x in [1.0, -1.0, 0.0, 1e-300, -3.5e7] {
-            assert!(next_up(x) > x);
-            assert!(next_down(x) < x);
-            assert_eq!(next_down(next_up(x)), if x == 0.0 { 0.0 } else { x });
-        }
-    }
 
     #[test]
     fn spawn_goes_to_the_side_of_the_direction() {
