@@ -84,15 +84,15 @@ fn row_batched_build_equals_pointwise_build_on_shipped_fonts() {
         "Musica.ppf",
         "DejaVuSansMono.ppf",
     ]);
-    if !paths.is_empty() {
-        assert!(check_fonts(&paths) > 1000);
-    }
+    let glyphs = prismtext_testkit::assert_checked(check_fonts(&paths), 1000, "glyphs");
+    println!("{glyphs} glyphs: row-batched grid = pointwise grid");
 }
 
 #[test]
 fn row_batched_build_equals_pointwise_build_on_legacy_fonts() {
     let paths = crate::test_support::legacy_fonts();
     if !paths.is_empty() {
-        assert!(check_fonts(&paths) > 1000);
+        let glyphs = prismtext_testkit::assert_checked(check_fonts(&paths), 1000, "glyphs");
+        println!("{glyphs} legacy glyphs: row-batched grid = pointwise grid");
     }
 }
