@@ -11,10 +11,14 @@ use std::path::{Path, PathBuf};
 /// The environment variable that turns a missing `../shared` into a test failure.
 pub const REQUIRE_SHARED_VAR: &str = "PRISMTEXT_REQUIRE_SHARED";
 
-/// The repository's root folder.
+/// The repository's root folder (canonical, so messages name plain paths).
 pub fn repo_root() -> &'static Path {
-    // This crate lives at `crates/testkit`.
-    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."))
+    static ROOT: std::sync::OnceLock<PathBuf> = std::sync::OnceLock::new();
+    ROOT.get_or_init(|| {
+        // This crate lives at `crates/testkit`.
+        let p = Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/../.."));
+        p.canonicalize().unwrap_or_else(|_| p.to_path_buf())
+    })
 }
 
 /// A file or folder committed in the repository (`rel` relative to its root). Panics when it is
@@ -46,7 +50,7 @@ pub fn shared_required() -> bool {
 
 /// The `../shared` folder beside the repository, if it is there.
 pub fn shared_root() -> Option<PathBuf> {
-    let p = repo_root().join("../shared");
+    let p = repo_root().parent()?.join("shared");
     p.is_dir().then_some(p)
 }
 
@@ -55,7 +59,11 @@ pub fn shared_root() -> Option<PathBuf> {
 /// Absent: fails when `PRISMTEXT_REQUIRE_SHARED=1`, else prints a visible `SKIPPED` line and
 /// returns `None`.
 pub fn shared_path(rel: &str, what: &str) -> Option<PathBuf> {
-    let p = repo_root().join("../shared").join(rel);
+    let shared = match repo_root().parent() {
+        Some(parent) => parent.join("shared"),
+        None => repo_root().join("../shared"),
+    };
+    let p = shared.join(rel);
     if p.exists() {
         return Some(p);
     }
