@@ -83,11 +83,19 @@ pub fn shared_path(rel: &str, what: &str) -> Option<PathBuf> {
 }
 
 /// The legacy RTrace fonts (`../shared/rtrace/fonts/*.ppf`), sorted; empty (after a visible
-/// skip, or a failure under `PRISMTEXT_REQUIRE_SHARED=1`) when absent.
+/// skip, or a failure under `PRISMTEXT_REQUIRE_SHARED=1`) when absent, a failure when the
+/// folder is there but holds no font.
 pub fn legacy_fonts(what: &str) -> Vec<PathBuf> {
-    shared_path("rtrace/fonts", what)
-        .map(|d| files_with_extension(&d, "ppf"))
-        .unwrap_or_default()
+    let Some(dir) = shared_path("rtrace/fonts", what) else {
+        return Vec::new();
+    };
+    let fonts = files_with_extension(&dir, "ppf");
+    assert!(
+        !fonts.is_empty(),
+        "{what}: no .ppf fonts in {}",
+        dir.display()
+    );
+    fonts
 }
 
 /// Writes `SKIPPED <what>: <why>` to the process's standard error directly, not through
