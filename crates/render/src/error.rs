@@ -109,6 +109,17 @@ pub enum RenderError {
         /// The font file.
         font: PathBuf,
     },
+    /// A texture of the scene cannot be used (its matrix, colour map or image file).
+    #[error("{location}: {kind} texture")]
+    Texture {
+        /// The texture record.
+        location: Location,
+        /// The texture kind's name.
+        kind: &'static str,
+        /// What is wrong.
+        #[source]
+        source: crate::texture::TextureError,
+    },
     /// A font, or a glyph of it, cannot be used (the message names the file and glyph).
     #[error(transparent)]
     Font(Box<TextError>),

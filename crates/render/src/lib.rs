@@ -31,6 +31,7 @@ pub mod sampler;
 pub mod shading;
 pub mod shape;
 pub mod text;
+pub mod texture;
 mod world;
 
 pub use camera::Camera;

@@ -4,7 +4,36 @@
 
 use glam::DVec3;
 
-use crate::material::{Coefficients, Rgb};
+use crate::material::{Rgb, Surface};
+
+/// A material's shading coefficients (all linear RGB factors).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Coefficients {
+    /// Diffuse reflectance (colour × diffuse factor); also scales the ambient light.
+    pub diffuse: Rgb,
+    /// Highlight colour.
+    pub specular: Rgb,
+    /// Highlight exponent.
+    pub exponent: f64,
+    /// Weight of the mirror-reflected ray.
+    pub reflection: Rgb,
+    /// Weight of the refracted ray.
+    pub transmission: Rgb,
+}
+
+impl Coefficients {
+    /// The Phong-like coefficients of a surface.
+    pub fn of(s: &Surface) -> Self {
+        let tint = Rgb::ONE - s.metal + s.color * s.metal;
+        Coefficients {
+            diffuse: s.color * s.diffuse * s.diffuse_factor,
+            specular: s.specular * tint,
+            exponent: s.exponent,
+            reflection: s.specular * tint,
+            transmission: s.transmission,
+        }
+    }
+}
 
 /// The normals of a hit turned toward the incoming ray (RTrace normal mode 0).
 #[derive(Clone, Copy, Debug)]

@@ -124,6 +124,15 @@ pub fn build_world(
             Light::new(l.position, b, kind)
         })
         .collect();
+    // Colours keep their signs (the emitter and no-shadow flags) through the decoding.
+    let signed = |c: DVec3| -> Rgb {
+        let d = col(c.abs());
+        Rgb::new(
+            d.x.copysign(c.x),
+            d.y.copysign(c.y),
+            d.z.copysign(c.z),
+        )
+    };
     let surfaces: Vec<Surface> = scene
         .surfaces
         .iter()
@@ -135,25 +144,20 @@ pub fn build_world(
                 phong,
                 metal,
                 transmission,
-            } => Surface::Phong {
-                color: col(color.abs()),
-                diffuse: *diffuse,
-                specular: *specular,
-                phong: *phong,
-                metal: *metal,
-                transmission: *transmission,
-            },
+            } => Surface::type1(
+                signed(*color),
+                *diffuse,
+                *specular,
+                *phong,
+                *metal,
+                *transmission,
+            ),
             sff::SurfaceKind::Type2 {
                 color,
                 smoothness,
                 metalness,
                 transmission,
-            } => Surface::Strauss {
-                color: col(color.abs()),
-                smoothness: *smoothness,
-                metalness: *metalness,
-                transmission: *transmission,
-            },
+            } => Surface::type2(signed(*color), *smoothness, *metalness, *transmission),
         })
         .collect();
     let mut ctx = objects::Context {
@@ -214,10 +218,7 @@ pub(crate) fn push_material(
     }
     let s = *surfaces.get((surface as usize).checked_sub(1)?)?;
     let id = MaterialId(materials.len() as u32);
-    materials.push(Material {
-        surface: s,
-        ior: if ior > 0.0 { ior } else { 1.0 },
-    });
+    materials.push(Material::plain(s, if ior > 0.0 { ior } else { 1.0 }));
     ids.insert(key, id);
     Some(id)
 }

@@ -10,7 +10,8 @@ use glam::DVec3;
 use crate::accel::{Buffers, SceneAccel};
 use crate::geometry::{robust, Ray};
 use crate::light::{Light, LightKind, SphereSpiral};
-use crate::material::{Coefficients, Rgb};
+use crate::material::Rgb;
+use crate::shading::Coefficients;
 use crate::random::{hash64, point_hash, unit_f64};
 use crate::shading;
 use crate::shape::Shape;
@@ -47,7 +48,7 @@ impl<'w> Integrator<'w> {
         let coefficients = world
             .materials
             .iter()
-            .map(|m| m.surface.coefficients())
+            .map(|m| Coefficients::of(&m.surface))
             .collect();
         let buffers = match (opts.light_buffers, opts.shadows) {
             (false, _) => Buffers::None,

@@ -160,17 +160,17 @@ pub fn sheet_world(
         Rgb::splat(0.9),
         LightKind::Point,
     )];
-    let materials = vec![Material {
-        surface: Surface::Phong {
-            color: Rgb::new(0.12, 0.2, 0.42),
-            diffuse: Rgb::splat(0.9),
-            specular: Rgb::splat(0.2),
-            phong: 30.0,
-            metal: 0.0,
-            transmission: Rgb::ZERO,
-        },
-        ior: 1.0,
-    }];
+    let materials = vec![Material::plain(
+        Surface::type1(
+            Rgb::new(0.12, 0.2, 0.42),
+            Rgb::splat(0.9),
+            Rgb::splat(0.2),
+            30.0,
+            0.0,
+            Rgb::ZERO,
+        ),
+        1.0,
+    )];
     let world = World {
         camera,
         background: Rgb::splat(1.0),

@@ -157,28 +157,28 @@ pub fn text_world(
         ),
     ];
     let materials = vec![
-        Material {
-            surface: Surface::Phong {
-                color: opts.color,
-                diffuse: Rgb::splat(0.9),
-                specular: Rgb::splat(0.12),
-                phong: 60.0,
-                metal: 0.3,
-                transmission: Rgb::ZERO,
-            },
-            ior: 1.0,
-        },
-        Material {
-            surface: Surface::Phong {
-                color: Rgb::new(0.78, 0.76, 0.72),
-                diffuse: Rgb::splat(0.9),
-                specular: Rgb::splat(0.08),
-                phong: 20.0,
-                metal: 0.0,
-                transmission: Rgb::ZERO,
-            },
-            ior: 1.0,
-        },
+        Material::plain(
+            Surface::type1(
+                opts.color,
+                Rgb::splat(0.9),
+                Rgb::splat(0.12),
+                60.0,
+                0.3,
+                Rgb::ZERO,
+            ),
+            1.0,
+        ),
+        Material::plain(
+            Surface::type1(
+                Rgb::new(0.78, 0.76, 0.72),
+                Rgb::splat(0.9),
+                Rgb::splat(0.08),
+                20.0,
+                0.0,
+                Rgb::ZERO,
+            ),
+            1.0,
+        ),
     ];
     let world = World {
         camera,
