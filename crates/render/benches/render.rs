@@ -10,7 +10,8 @@ use glam::DVec3;
 use prismtext_ppf::FillRule;
 use prismtext_prism::{Placement, PreparedFigure, PrismInstance};
 use prismtext_render::accel::Bvh;
-use prismtext_render::light::{Attenuation, Light, LightKind};
+use prismtext_render::light::{Falloff, Light, LightKind};
+use prismtext_render::texture::TextureTables;
 use prismtext_render::material::{Material, Rgb, Surface};
 use prismtext_render::sampler::AaOptions;
 use prismtext_render::shape::{GlyphPrism, MaterialId, Polygon, Shape};
@@ -73,7 +74,9 @@ fn world() -> World {
             },
         ],
         root: Bvh::new(shapes),
-        attenuation: Attenuation::none(),
+        falloff: Falloff::none(),
+        surfaces: Vec::new(),
+        texture_tables: TextureTables::rtrace(0),
     }
 }
 

@@ -95,6 +95,24 @@ impl Camera {
         ))
     }
 
+    /// The eye ray `ray` (from the eye) through a thin lens: it starts at the lens point
+    /// `(u, v)` of the unit disc, scaled by `aperture` times the field's size at `focus`, and
+    /// passes through the point `ray` reaches at distance `focus` along its unit direction.
+    pub fn lens_ray(&self, ray: &Ray, u: f64, v: f64, aperture: f64, focus: f64) -> Ray {
+        let d = ray.dir.normalize();
+        let offset = (self.right * u + self.up * v) * (2.0 * aperture * focus);
+        Ray::new(self.eye + offset, (d * focus - offset).normalize())
+    }
+
+    /// The diagonal of one pixel, world units, on the plane at `distance` from the eye, in a
+    /// `width × height` picture (RTrace's pixel distance, which decides area lights' sample
+    /// counts).
+    pub fn pixel_diagonal(&self, distance: f64, width: u32, height: u32) -> f64 {
+        let ox = 2.0 * self.right.length() / width as f64;
+        let oy = 2.0 * self.up.length() / height as f64;
+        distance * (ox * ox + oy * oy).sqrt()
+    }
+
     /// The image height that gives square pixels for a width (from the ratio of the tangents of
     /// the half angles).
     pub fn natural_height(&self, width: u32) -> u32 {

@@ -1,50 +1,64 @@
-//! Light sources (SFF "Lights" list): point, spot, extended sphere and planar lights; their
-//! distance fall-off ([`Attenuation`]) and the sample spiral of sphere lights.
+//! Light sources (SFF "Lights" list): point, spot, extended and planar lights as RTrace samples
+//! them (`../shared/spec/rtrace-semantics.md` §5), RTrace's distance fall-off ([`Falloff`]),
+//! and the spiral-sampled sphere light of the generated scenes.
 
 use glam::DVec3;
 
 use crate::material::Rgb;
+
+const EPSILON: f64 = 1e-12;
 
 /// The kind of a light and its own parameters.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum LightKind {
     /// Type 1: a point.
     Point,
-    /// Type 2: a spot; intensity `((cos θ - cos a) / (1 - cos a))^(1 / factor)` inside the cone
-    /// of half angle `a` around `direction`, 0 outside.
+    /// Type 2: a spot at the light's position; intensity `((k − cos a)/(1 − cos a))^(1/factor)`
+    /// where `k`, the cosine between `direction` and the direction from the light to the
+    /// point, exceeds `cos a`; 0 elsewhere.
     Spot {
         /// Unit direction the spot points to.
         direction: DVec3,
-        /// cos of the cone's half angle.
+        /// cos of the cone's half angle (at most 1 − 10⁻¹²).
         cos_angle: f64,
         /// Fall-off factor (> 0).
         factor: f64,
     },
-    /// Type 3: a sphere of `radius` sampled at `samples` points (soft shadows).
-    Sphere {
+    /// Type 3: a sphere of `radius` centred on the position, sampled as RTrace does: a jittered
+    /// square grid of side `2 radius` facing the shaded point, with at most `samples − 1` cells
+    /// per side and fewer when the light looks small (see [`Light::grid_cells`]).
+    Extended {
         /// Radius, world units.
         radius: f64,
-        /// Shadow samples per shading point (>= 1).
+        /// RTrace's sample parameter N (1..256).
         samples: u32,
     },
-    /// Type 4: the parallelogram `position + a·u + b·v`, a, b ∈ [0, 1], sampled on a jittered
-    /// `n_u × n_v` grid.
+    /// Type 4: the parallelogram spanned by `u` and `v` **centred on the position**, sampled on
+    /// a jittered grid of at most `n_u − 1` by `n_v − 1` cells; `n_v = 0` makes it a segment.
     Planar {
         /// First edge vector, world units.
         u: DVec3,
         /// Second edge vector, world units.
         v: DVec3,
-        /// Samples along `u` (>= 1).
+        /// RTrace's first sample parameter N₁ (1..256).
         n_u: u32,
-        /// Samples along `v` (>= 1).
+        /// RTrace's second sample parameter N₂ (0..256).
         n_v: u32,
+    },
+    /// A sphere sampled at `samples` points of a golden-angle spiral turned by one random angle
+    /// per shading point (prismtext's generated scenes; not an SFF light).
+    Spiral {
+        /// Radius, world units.
+        radius: f64,
+        /// Shadow samples per shading point (≥ 1).
+        samples: u32,
     },
 }
 
 /// A light source.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Light {
-    /// Position (centre for extended lights), world units.
+    /// Position (centre for extended and planar lights), world units.
     pub position: DVec3,
     /// Brightness per channel (absolute value of the SFF numbers).
     pub color: Rgb,
@@ -55,70 +69,46 @@ pub struct Light {
     pub kind: LightKind,
 }
 
-/// Sample `i`'s longitude on a sphere light before the per-point turn, in turns: a golden-angle
-/// spiral, so that any number of consecutive samples spreads evenly around. The integrator
-/// turns the whole spiral by one random angle per shading point, which takes one `sin_cos` per
-/// point instead of one per sample (with 16 samples, `sin_cos` had been a sixth of the time of
-/// `prismtext text`).
-pub fn spiral_turns(i: u32) -> f64 {
-    (f64::from(i) * 0.618_033_988_749_895).fract()
-}
-
-/// Distance fall-off of lights with positive brightness:
-/// `min(1, 1 / (a + b · d / reference_distance))`, `d` the distance from the light.
-///
-/// RTrace's manual only says that positive brightness "attenuates with distance". The defaults
-/// (`a = 0.6`, `b = 0.85`, reference distance = the eye–look distance of the view, ambient factor
-/// 0.8) were fitted to the ground pixels of both reference pictures RTrace 8.4.2 rendered
-/// (`rtrace/reference/`, two scenes whose sizes differ by 4.5×), where they reproduce the
-/// original's values to 0.004 rms (about one 8-bit step). A reference distance of infinity turns
-/// the fall-off off.
+/// RTrace's distance fall-off `att(d) = G / (G + d/4)`, `G` the gaze distance of the view
+/// (`|look − eye|`, or the focal distance). It darkens every ray segment that hits, by its
+/// length, and every light channel of positive brightness, by the light's distance.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Attenuation {
-    /// Constant term `a`.
-    pub a: f64,
-    /// Linear term `b`.
-    pub b: f64,
-    /// The distance that `d` is measured in, world units.
-    pub reference_distance: f64,
+pub struct Falloff {
+    /// `G`, world units; infinity turns the fall-off off.
+    pub gaze_distance: f64,
 }
 
-impl Default for Attenuation {
-    fn default() -> Self {
-        Attenuation {
-            a: 0.6,
-            b: 0.85,
-            reference_distance: f64::INFINITY,
-        }
-    }
-}
-
-impl Attenuation {
-    /// The RTrace-like fall-off for a view whose eye and look point are `gaze_distance` apart.
+impl Falloff {
+    /// The fall-off of a view whose eye and look point are `gaze_distance` apart.
     pub fn rtrace(gaze_distance: f64) -> Self {
-        Attenuation {
-            reference_distance: gaze_distance,
-            ..Default::default()
+        Falloff { gaze_distance }
+    }
+
+    /// No fall-off at all (generated scenes).
+    pub fn none() -> Self {
+        Falloff {
+            gaze_distance: f64::INFINITY,
         }
     }
 
-    /// No fall-off at all.
-    pub fn none() -> Self {
-        Attenuation::default()
-    }
-
-    /// The fall-off factor at distance `d` from the light.
+    /// `att(d)`.
     #[inline]
     pub fn factor(&self, d: f64) -> f64 {
-        if self.reference_distance.is_finite() && self.reference_distance > 0.0 {
-            (1.0 / (self.a + self.b * d / self.reference_distance)).min(1.0)
+        if self.gaze_distance.is_finite() {
+            self.gaze_distance / (self.gaze_distance + 0.25 * d)
         } else {
             1.0
         }
     }
 }
 
-/// The `(cos, sin)` of [`spiral_turns`] for every sample index of a world's sphere lights,
+/// Sample `i`'s longitude on a spiral light before the per-point turn, in turns: a golden-angle
+/// spiral, so that any number of consecutive samples spreads evenly around.
+pub fn spiral_turns(i: u32) -> f64 {
+    (f64::from(i) * 0.618_033_988_749_895).fract()
+}
+
+/// The `(cos, sin)` of [`spiral_turns`] for every sample index of a world's spiral lights,
 /// computed once, and the per-point turn of the spiral.
 #[derive(Clone, Debug, Default)]
 pub struct SphereSpiral {
@@ -126,12 +116,14 @@ pub struct SphereSpiral {
 }
 
 impl SphereSpiral {
-    /// The table for the largest sample count of the sphere lights among `lights`.
+    /// The table for the largest sample count of the spiral lights among `lights`.
     pub fn new(lights: &[Light]) -> Self {
         let n = lights
             .iter()
-            .filter(|l| matches!(l.kind, LightKind::Sphere { .. }))
-            .map(|l| l.sample_count())
+            .filter_map(|l| match l.kind {
+                LightKind::Spiral { samples, .. } => Some(samples.max(1)),
+                _ => None,
+            })
             .max()
             .unwrap_or(0);
         SphereSpiral {
@@ -150,7 +142,7 @@ impl SphereSpiral {
     }
 
     /// Sample `i`'s longitude `(cos, sin)` on the spiral turned by `turn`; `(0, 0)` past the
-    /// table (a light that is not a sphere).
+    /// table.
     #[inline]
     pub fn longitude(&self, i: u32, turn: (f64, f64)) -> (f64, f64) {
         match self.table.get(i as usize) {
@@ -163,8 +155,33 @@ impl SphereSpiral {
     }
 }
 
+/// How an area light is sampled at a shading point, decided once per light and picture.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Sampling {
+    /// One ray toward the position (point and spot lights, and area lights that look smaller
+    /// than two pixel diagonals).
+    Point,
+    /// An extended light's `(n + 1)² − 4` samples (the corners of the grid skipped).
+    Square {
+        /// Cells per side.
+        n: u32,
+    },
+    /// A planar light's `(n_u + 1)(n_v + 1)` samples, or `n_u + 1` for a segment (`n_v = 0`).
+    Grid {
+        /// Cells along the first edge.
+        n_u: u32,
+        /// Cells along the second edge (0: a segment).
+        n_v: u32,
+    },
+    /// A spiral light's samples.
+    Spiral {
+        /// Samples.
+        n: u32,
+    },
+}
+
 impl Light {
-    /// A light from SFF brightness numbers (a negative channel means no attenuation).
+    /// A light from SFF brightness numbers (a negative channel means no fall-off).
     pub fn new(position: DVec3, brightness: Rgb, kind: LightKind) -> Self {
         Light {
             position,
@@ -178,124 +195,175 @@ impl Light {
         }
     }
 
-    /// Number of shadow samples this light takes per shading point.
-    pub fn sample_count(&self) -> u32 {
+    /// How the light is sampled in a picture whose pixel diagonal at the gaze distance is
+    /// `pixel_distance` world units, under `falloff`. RTrace takes `int(D·att(D)/pixel)` cells
+    /// per side, `D` the light's diameter (extended) or longer edge (planar), capped by the
+    /// light's own sample parameters; one cell or fewer makes it a point light.
+    pub fn sampling(&self, pixel_distance: f64, falloff: &Falloff) -> Sampling {
+        let cells = |size: f64| -> i64 {
+            let c = (falloff.factor(size) * size / pixel_distance).trunc();
+            if c.is_finite() {
+                c.clamp(-1.0, 1e6) as i64
+            } else {
+                1_000_000
+            }
+        };
         match self.kind {
-            LightKind::Point | LightKind::Spot { .. } => 1,
-            LightKind::Sphere { samples, .. } => samples.max(1),
-            LightKind::Planar { n_u, n_v, .. } => n_u.max(1) * n_v.max(1),
-        }
-    }
-
-    /// Whether sample points depend on jitter values (area lights); a point or spot light's
-    /// samples do not, so their jitter need not be computed.
-    #[inline]
-    pub fn is_jittered(&self) -> bool {
-        matches!(
-            self.kind,
-            LightKind::Sphere { .. } | LightKind::Planar { .. }
-        )
-    }
-
-    /// The `i`-th sample point of the light for jitter values `(ju, jv)` in [0, 1)²
-    /// (stratified: sample `i` keeps to its own cell). A sphere light uses `ju` for its
-    /// equal-area band and takes the sample's longitude from the caller as `(cos, sin)`
-    /// (see [`spiral_turns`]) instead of `jv`.
-    pub fn sample_point(&self, i: u32, ju: f64, jv: f64, longitude: (f64, f64)) -> DVec3 {
-        match self.kind {
-            LightKind::Point | LightKind::Spot { .. } => self.position,
-            LightKind::Sphere { radius, samples } => {
-                // Stratify the sphere's area in equal-area bands (z); the longitude comes with
-                // the call.
-                let n = samples.max(1) as f64;
-                let z = 1.0 - 2.0 * ((i as f64 + ju) / n);
-                let r = (1.0 - z * z).max(0.0).sqrt();
-                let (cos, sin) = longitude;
-                self.position + DVec3::new(r * cos, r * sin, z) * radius
+            LightKind::Point | LightKind::Spot { .. } => Sampling::Point,
+            LightKind::Spiral { samples, .. } => Sampling::Spiral { n: samples.max(1) },
+            LightKind::Extended { radius, samples } => {
+                let n = cells(2.0 * radius);
+                if n <= 1 {
+                    Sampling::Point
+                } else {
+                    Sampling::Square {
+                        n: n.min(i64::from(samples) - 1).max(0) as u32,
+                    }
+                }
             }
             LightKind::Planar { u, v, n_u, n_v } => {
-                let (nu, nv) = (n_u.max(1), n_v.max(1));
-                let (iu, iv) = (i % nu, i / nu);
-                let a = (iu as f64 + ju) / nu as f64;
-                let b = (iv as f64 + jv) / nv as f64;
-                self.position + u * a + v * b
+                let n = cells(u.length().max(v.length()));
+                if n <= 1 {
+                    Sampling::Point
+                } else {
+                    Sampling::Grid {
+                        n_u: n.min(i64::from(n_u) - 1).max(0) as u32,
+                        n_v: n.min(i64::from(n_v) - 1).max(0) as u32,
+                    }
+                }
             }
         }
     }
 
-    /// The factor of the light's colour at distance `d` under the world's fall-off: 1 for the
-    /// channels that do not attenuate.
+    /// Whether shadow rays toward the light go anywhere but its position.
     #[inline]
-    pub fn falloff(&self, d: f64, attenuation: &Attenuation) -> Rgb {
-        // (A light without fall-off skips the fall-off's division.)
+    pub fn is_jittered(&self) -> bool {
+        !matches!(self.kind, LightKind::Point | LightKind::Spot { .. })
+    }
+
+    /// The light's brightness at distance `d` under `falloff` (channels of negative SFF
+    /// brightness do not fall off).
+    #[inline]
+    pub fn brightness_at(&self, d: f64, falloff: &Falloff) -> Rgb {
         if self.attenuated == Rgb::ZERO {
-            Rgb::ONE
+            self.color
         } else {
-            Rgb::ONE - self.attenuated * (1.0 - attenuation.factor(d))
+            let k = falloff.factor(d);
+            self.color * (Rgb::ONE - self.attenuated * (1.0 - k))
         }
     }
 
-    /// Whether [`Light::cone_factor`] can be other than 1 (a spot light).
+    /// Spot intensity toward a point seen along unit `to_light` (from the point to the light);
+    /// 1 for other lights.
     #[inline]
-    pub fn has_cone(&self) -> bool {
-        matches!(self.kind, LightKind::Spot { .. })
-    }
-
-    /// Spot fall-off toward `dir_from_light` (unit, from the light to the point); 1 for lights
-    /// without a cone.
-    pub fn cone_factor(&self, dir_from_light: DVec3) -> f64 {
+    pub fn intensity(&self, to_light: DVec3) -> f64 {
         match self.kind {
             LightKind::Spot {
                 direction,
                 cos_angle,
                 factor,
             } => {
-                let c = dir_from_light.dot(direction);
-                if c <= cos_angle {
-                    0.0
-                } else if cos_angle >= 1.0 {
-                    1.0
+                let cos_a = cos_angle.min(1.0 - EPSILON);
+                let k = -direction.dot(to_light);
+                if k > cos_a {
+                    ((k - cos_a) / (1.0 - cos_a)).powf(1.0 / factor.max(1e-6))
                 } else {
-                    ((c - cos_angle) / (1.0 - cos_angle)).powf(1.0 / factor.max(1e-6))
+                    0.0
                 }
             }
             _ => 1.0,
         }
     }
+
+    /// The `i`-th sample point of a spiral light for jitter `ju` in [0, 1) (its equal-area
+    /// band) and longitude `(cos, sin)` (see [`spiral_turns`]).
+    pub fn spiral_point(&self, i: u32, ju: f64, longitude: (f64, f64)) -> DVec3 {
+        match self.kind {
+            LightKind::Spiral { radius, samples } => {
+                let n = samples.max(1) as f64;
+                let z = 1.0 - 2.0 * ((i as f64 + ju) / n);
+                let r = (1.0 - z * z).max(0.0).sqrt();
+                let (cos, sin) = longitude;
+                self.position + DVec3::new(r * cos, r * sin, z) * radius
+            }
+            _ => self.position,
+        }
+    }
+}
+
+/// The frame of an extended light's sample square facing a point: two unit vectors
+/// perpendicular to `l` (unit, from the point to the light's centre) and to each other.
+#[inline]
+pub fn square_frame(l: DVec3) -> (DVec3, DVec3) {
+    let a = if l.y.abs() > 1.0 - EPSILON {
+        DVec3::Z
+    } else {
+        DVec3::Y
+    };
+    let u = l.cross(a).normalize();
+    (u, l.cross(u))
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// Sphere samples lie on the sphere, one per equal-area band, and the turned spiral spreads
-    /// them around: their mean stays near the centre for any turn.
+    /// RTrace's fall-off: G/(G + d/4), 0.8 at d = G; none at infinity.
     #[test]
-    fn sphere_samples_cover_the_sphere_evenly() {
-        let c = DVec3::new(1.0, 2.0, 3.0);
-        let light = Light::new(
-            c,
+    fn falloff_is_rtraces() {
+        let f = Falloff::rtrace(4.0);
+        assert_eq!(f.factor(4.0), 0.8);
+        assert_eq!(f.factor(0.0), 1.0);
+        assert_eq!(Falloff::none().factor(1e9), 1.0);
+        let l = Light::new(DVec3::ZERO, Rgb::new(1.0, -1.0, 2.0), LightKind::Point);
+        assert_eq!(l.brightness_at(4.0, &f), Rgb::new(0.8, 1.0, 1.6));
+    }
+
+    /// Sample counts follow the apparent size (spec §5.5): n = int(D·att(D)/pixel), capped by
+    /// N − 1, a point light at n ≤ 1.
+    #[test]
+    fn area_light_sampling_follows_the_apparent_size() {
+        let f = Falloff::rtrace(10.0);
+        let ext = Light::new(
+            DVec3::ZERO,
             Rgb::ONE,
-            LightKind::Sphere {
-                radius: 2.0,
-                samples: 16,
+            LightKind::Extended {
+                radius: 1.0,
+                samples: 4,
             },
         );
-        for turn in [0.0, 0.13, 0.5, 0.97] {
-            let (ts, tc) = (std::f64::consts::TAU * turn).sin_cos();
-            let mut mean = DVec3::ZERO;
-            for i in 0..16 {
-                let (s, co) = (std::f64::consts::TAU * spiral_turns(i)).sin_cos();
-                let lon = (co * tc - s * ts, s * tc + co * ts);
-                let p = light.sample_point(i, 0.5, 0.0, lon);
-                assert!(((p - c).length() - 2.0).abs() < 1e-12);
-                // Band i: z in [1 - 2 (i + 1) / 16, 1 - 2 i / 16].
-                let z = (p - c).z / 2.0;
-                assert!(z <= 1.0 - 2.0 * i as f64 / 16.0 + 1e-12);
-                assert!(z >= 1.0 - 2.0 * (i + 1) as f64 / 16.0 - 1e-12);
-                mean += (p - c) / 16.0;
-            }
-            assert!(mean.length() < 0.25, "turn {turn}: mean offset {mean:?}");
-        }
+        // D = 2, att(2) = 10/10.5: n = int(1.905/0.1) = 19, capped at N − 1 = 3.
+        assert_eq!(ext.sampling(0.1, &f), Sampling::Square { n: 3 });
+        assert_eq!(ext.sampling(1.0, &f), Sampling::Point);
+        let planar = Light::new(
+            DVec3::ZERO,
+            Rgb::ONE,
+            LightKind::Planar {
+                u: DVec3::X * 2.0,
+                v: DVec3::Y,
+                n_u: 8,
+                n_v: 0,
+            },
+        );
+        assert_eq!(planar.sampling(0.1, &f), Sampling::Grid { n_u: 7, n_v: 0 });
+    }
+
+    /// Spot intensity (spec §5.2), with the direction from the light to the point.
+    #[test]
+    fn spot_intensity() {
+        let l = Light::new(
+            DVec3::ZERO,
+            Rgb::ONE,
+            LightKind::Spot {
+                direction: DVec3::NEG_Y,
+                cos_angle: 0.5,
+                factor: 2.0,
+            },
+        );
+        // A point straight below: k = 1, intensity 1.
+        assert!((l.intensity(DVec3::Y) - 1.0).abs() < 1e-9);
+        let to = DVec3::new(0.6, 0.8, 0.0);
+        assert!((l.intensity(to) - ((0.8 - 0.5) / 0.5f64).sqrt()).abs() < 1e-12);
+        assert_eq!(l.intensity(DVec3::new(0.8, 0.6, 0.0)), 0.0);
     }
 }

@@ -84,13 +84,19 @@ pub fn render(
         .build()
         .map_err(RenderError::Threads)?;
     let threads = pool.current_num_threads();
-    let integrator = Integrator::new(world, opts.trace);
+    let gaze = match opts.trace.focal_distance {
+        Some(f) if f > 0.0 => f,
+        _ => world.falloff.gaze_distance,
+    };
+    let pixel_distance = world.camera.pixel_diagonal(gaze, opts.width, opts.height);
+    let integrator = Integrator::new(world, opts.trace, pixel_distance);
     let sampler = TileSampler {
         cam: &world.camera,
         integrator: &integrator,
         width: opts.width,
         height: opts.height,
         aa: opts.aa,
+        focus: gaze,
     };
     let ts = opts.tile.max(1);
     let (nx, ny) = (opts.width.div_ceil(ts), opts.height.div_ceil(ts));

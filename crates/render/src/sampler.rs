@@ -1,30 +1,77 @@
-//! Pixel sampling: one ray through each pixel centre, or adaptive supersampling (RTrace's
-//! default scheme): the pixel's four corners are traced (shared with the neighbours), and a
-//! square whose corners differ by more than a threshold is split in four, recursively, up to a
-//! depth; the pixel is the area-weighted mean of its squares.
+//! Pixel sampling as RTrace does it (`../shared/spec/rtrace-semantics.md` §2.3–2.7): one eye ray
+//! at every corner of the pixel grid, each pixel the mean of its four corners (level 0, the
+//! default); with supersampling levels, squares whose corners differ are refined adaptively,
+//! semi-adaptively or always. Optional jitter moves each eye ray within its cell.
+//!
+//! A sample's value depends only on its image position (its seed and jitter are hashes of the
+//! position), so every thread computes the same picture.
 
-use crate::camera::{screen_x, screen_y, Camera};
-use crate::geometry::Ray;
+use crate::camera::Camera;
 use crate::integrator::{Integrator, TraceState};
 use crate::material::Rgb;
-use crate::random::hash64;
+use crate::random::{hash64, unit_f64};
+
+/// The most supersampling levels (RTrace's limit).
+pub const MAX_LEVEL: u32 = 3;
+
+/// How supersampling refines a pixel (RTrace's `a`).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum AaMode {
+    /// `a0`: squares whose corners differ are split in four, recursively, up to the level.
+    #[default]
+    Adaptive,
+    /// `a1`: a pixel whose corners differ gets a full grid of `2^level × 2^level` interior
+    /// samples.
+    Semi,
+    /// `a2`: every pixel gets the interior grid.
+    Full,
+}
 
 /// Anti-aliasing settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AaOptions {
-    /// 0: one sample per pixel at its centre. n > 0: adaptive, splitting up to n times.
+    /// Supersampling levels 0..=[`MAX_LEVEL`] (RTrace's `p`); 0 = the mean of the corners.
     pub level: u32,
-    /// Largest per-channel difference between corners that does not cause a split.
+    /// Refinement scheme (RTrace's `a`).
+    pub mode: AaMode,
+    /// Colour-change threshold (RTrace's `A`): corners differ when their RGB distance exceeds
+    /// `√3·threshold`; a negative threshold compares contrasts; above 0.9 in magnitude,
+    /// supersampling is off.
     pub threshold: f64,
+    /// Jitter every eye ray within its cell (RTrace's `j`).
+    pub jitter: bool,
+    /// Lens aperture 0..1 as a fraction of the field's size at the focal distance (RTrace's
+    /// `P`); 0 = a pinhole.
+    pub aperture: f64,
 }
 
 impl Default for AaOptions {
     fn default() -> Self {
         AaOptions {
-            level: 2,
+            level: 0,
+            mode: AaMode::Adaptive,
             threshold: 0.05,
+            jitter: false,
+            aperture: 0.0,
         }
     }
+}
+
+/// Whether two colours differ by RTrace's test.
+#[inline]
+fn differ(a: Rgb, b: Rgb, threshold: f64) -> bool {
+    let mut d = a - b;
+    if threshold < 0.0 {
+        d /= a + b + Rgb::splat(1e-12);
+    }
+    d.length_squared() > 3.0 * threshold * threshold
+}
+
+/// Whether any pair of the four corners differs.
+#[inline]
+fn corners_differ(c: &[Rgb; 4], threshold: f64) -> bool {
+    const PAIRS: [(usize, usize); 6] = [(0, 1), (0, 2), (0, 3), (1, 2), (1, 3), (2, 3)];
+    PAIRS.iter().any(|&(i, j)| differ(c[i], c[j], threshold))
 }
 
 /// Traces samples of one tile.
@@ -34,57 +81,52 @@ pub(crate) struct TileSampler<'a, 'w> {
     pub width: u32,
     pub height: u32,
     pub aa: AaOptions,
+    /// Focal distance of the lens (world units).
+    pub focus: f64,
 }
 
 impl<'w> TileSampler<'_, 'w> {
-    /// The colour at image point (x, y) (pixels, y down). The sample's seed depends only on the
-    /// point, so every thread computes the same value.
+    /// The colour of the eye ray through grid point (x, y) (pixels, y down), jittered by up
+    /// to `±delta/2` when jitter is on.
     #[inline]
-    fn sample(&self, x: f64, y: f64, stats: &mut TraceState<'w>) -> Rgb {
-        let ray = self.cam.ray(x, y, self.width, self.height);
-        self.sample_ray(&ray, x, y, stats)
-    }
-
-    /// [`TileSampler::sample`] with the camera ray through (x, y) given.
-    #[inline]
-    fn sample_ray(&self, ray: &Ray, x: f64, y: f64, stats: &mut TraceState<'w>) -> Rgb {
-        // Seeds only drive the jitter of area lights: without one, no hashing per sample.
-        let seed = if self.integrator.uses_seeds() {
-            hash64(x.to_bits() ^ hash64(y.to_bits()))
+    fn sample(&self, x: f64, y: f64, delta: f64, st: &mut TraceState<'w>) -> Rgb {
+        let h = hash64(x.to_bits() ^ hash64(y.to_bits()));
+        let (jx, jy) = if self.aa.jitter {
+            (
+                x + (unit_f64(hash64(h ^ 0x6a78)) - 0.5) * delta,
+                y + (unit_f64(hash64(h ^ 0x6a79)) - 0.5) * delta,
+            )
         } else {
-            0
+            (x, y)
         };
-        self.integrator.trace_primary(ray, seed, stats)
+        let mut ray = self.cam.ray(jx, jy, self.width, self.height);
+        if self.aa.aperture > 1e-12 {
+            // RTrace's lens point: u uniform, v uniform within the disc's chord at u.
+            let u = 2.0 * unit_f64(hash64(h ^ 0x6c65)) - 1.0;
+            let v = (1.0 - u * u).sqrt() * (2.0 * unit_f64(hash64(h ^ 0x6c66)) - 1.0);
+            ray = self.cam.lens_ray(&ray, u, v, self.aa.aperture, self.focus);
+        }
+        // Seeds only drive the jitter of area lights: without them, no hashing per sample.
+        let seed = if self.integrator.uses_seeds() { h } else { 0 };
+        self.integrator.trace_primary(&ray, seed, st)
     }
 
     /// Renders the pixels `[x0, x1) × [y0, y1)`, row-major.
-    pub fn tile(&self, x0: u32, y0: u32, x1: u32, y1: u32, stats: &mut TraceState<'w>) -> Vec<Rgb> {
+    pub fn tile(&self, x0: u32, y0: u32, x1: u32, y1: u32, st: &mut TraceState<'w>) -> Vec<Rgb> {
         let (tw, th) = ((x1 - x0) as usize, (y1 - y0) as usize);
         let mut out = Vec::with_capacity(tw * th);
-        if self.aa.level == 0 {
-            // Screen coordinates once per column and row: two divisions fewer per ray (the
-            // same expressions, so the same rays).
-            let sxs: Vec<f64> = (x0..x1)
-                .map(|x| screen_x(x as f64 + 0.5, self.width))
-                .collect();
-            for y in y0..y1 {
-                let fy = y as f64 + 0.5;
-                let sy = screen_y(fy, self.height);
-                for (x, &sx) in (x0..x1).zip(&sxs) {
-                    let ray = self.cam.ray_through(sx, sy);
-                    out.push(self.sample_ray(&ray, x as f64 + 0.5, fy, stats));
-                }
-            }
-            return out;
-        }
-        // Corner grid of the tile.
         let gw = tw + 1;
         let mut corners = Vec::with_capacity(gw * (th + 1));
         for y in y0..=y1 {
             for x in x0..=x1 {
-                corners.push(self.sample(x as f64, y as f64, stats));
+                corners.push(self.sample(x as f64, y as f64, 1.0, st));
             }
         }
+        let level = if self.aa.threshold.abs() > 0.9 {
+            0
+        } else {
+            self.aa.level.min(MAX_LEVEL)
+        };
         for j in 0..th {
             for i in 0..tw {
                 let c = [
@@ -94,14 +136,24 @@ impl<'w> TileSampler<'_, 'w> {
                     corners[(j + 1) * gw + i + 1],
                 ];
                 let (x, y) = ((x0 as usize + i) as f64, (y0 as usize + j) as f64);
-                out.push(self.square(x, y, 1.0, c, self.aa.level, stats));
+                let mean = (c[0] + c[1] + c[2] + c[3]) * 0.25;
+                out.push(match (level, self.aa.mode) {
+                    (0, _) => mean,
+                    (l, AaMode::Adaptive) => self.square(x, y, 1.0, c, l, st),
+                    (l, AaMode::Semi) if corners_differ(&c, self.aa.threshold) => {
+                        self.interior(x, y, c, l, st)
+                    }
+                    (_, AaMode::Semi) => mean,
+                    (l, AaMode::Full) => self.interior(x, y, c, l, st),
+                });
             }
         }
         out
     }
 
-    /// Mean colour of the square at (x, y) of side `size` with corner colours `c`
-    /// (top-left, top-right, bottom-left, bottom-right).
+    /// Mean colour of the square at (x, y) (its top-left corner) of side `size` with corner
+    /// colours `c` (top-left, top-right, bottom-left, bottom-right), split while its corners
+    /// differ and `levels` remain.
     fn square(
         &self,
         x: f64,
@@ -109,24 +161,57 @@ impl<'w> TileSampler<'_, 'w> {
         size: f64,
         c: [Rgb; 4],
         levels: u32,
-        stats: &mut TraceState<'w>,
+        st: &mut TraceState<'w>,
     ) -> Rgb {
-        let lo = c[0].min(c[1]).min(c[2]).min(c[3]);
-        let hi = c[0].max(c[1]).max(c[2]).max(c[3]);
-        if levels == 0 || (hi - lo).max_element() <= self.aa.threshold {
+        if levels == 0 || !corners_differ(&c, self.aa.threshold) {
             return (c[0] + c[1] + c[2] + c[3]) * 0.25;
         }
         let h = size * 0.5;
-        let top = self.sample(x + h, y, stats);
-        let left = self.sample(x, y + h, stats);
-        let mid = self.sample(x + h, y + h, stats);
-        let right = self.sample(x + size, y + h, stats);
-        let bottom = self.sample(x + h, y + size, stats);
+        let top = self.sample(x + h, y, h, st);
+        let left = self.sample(x, y + h, h, st);
+        let mid = self.sample(x + h, y + h, h, st);
+        let right = self.sample(x + size, y + h, h, st);
+        let bottom = self.sample(x + h, y + size, h, st);
         let l = levels - 1;
-        (self.square(x, y, h, [c[0], top, left, mid], l, stats)
-            + self.square(x + h, y, h, [top, c[1], mid, right], l, stats)
-            + self.square(x, y + h, h, [left, mid, c[2], bottom], l, stats)
-            + self.square(x + h, y + h, h, [mid, right, bottom, c[3]], l, stats))
+        (self.square(x, y, h, [c[0], top, left, mid], l, st)
+            + self.square(x + h, y, h, [top, c[1], mid, right], l, st)
+            + self.square(x, y + h, h, [left, mid, c[2], bottom], l, st)
+            + self.square(x + h, y + h, h, [mid, right, bottom, c[3]], l, st))
             * 0.25
+    }
+
+    /// The pixel at (x, y) as the mean of its four corners and a `2^levels`-square grid of
+    /// interior samples at the cells' centres.
+    fn interior(&self, x: f64, y: f64, c: [Rgb; 4], levels: u32, st: &mut TraceState<'w>) -> Rgb {
+        let div = 1u32 << levels;
+        let step = 1.0 / f64::from(div);
+        let mut sum = c[0] + c[1] + c[2] + c[3];
+        for i in 0..div {
+            for j in 0..div {
+                let sx = x + (f64::from(i) + 0.5) * step;
+                let sy = y + (f64::from(j) + 0.5) * step;
+                sum += self.sample(sx, sy, 0.5 * step, st);
+            }
+        }
+        sum / f64::from(div * div + 4)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// RTrace's test: a Euclidean RGB distance above √3·A (spec §2.7).
+    #[test]
+    fn colour_change_test() {
+        let a = Rgb::splat(0.5);
+        // Distance 0.086 < √3 · 0.05 = 0.0866: no split.
+        assert!(!differ(a, a + Rgb::new(0.086, 0.0, 0.0), 0.05));
+        assert!(differ(a, a + Rgb::new(0.087, 0.0, 0.0), 0.05));
+        // Spread over the channels, 0.05 each is exactly the threshold: no split.
+        assert!(!differ(a, a + Rgb::splat(0.0499), 0.05));
+        let c = [a, a, a, a + Rgb::new(0.0, 0.2, 0.0)];
+        assert!(corners_differ(&c, 0.05));
+        assert!(!corners_differ(&[a; 4], 0.05));
     }
 }

@@ -2,9 +2,10 @@
 
 use crate::accel::Bvh;
 use crate::camera::Camera;
-use crate::light::{Attenuation, Light};
-use crate::material::{Material, Rgb};
+use crate::light::{Falloff, Light};
+use crate::material::{Material, Rgb, Surface};
 use crate::shape::Shape;
+use crate::texture::TextureTables;
 
 /// Everything the integrator needs.
 pub struct World {
@@ -18,10 +19,14 @@ pub struct World {
     pub lights: Vec<Light>,
     /// Materials, indexed by [`crate::shape::MaterialId`].
     pub materials: Vec<Material>,
+    /// The scene's surfaces in file order (textures name them by number).
+    pub surfaces: Vec<Surface>,
+    /// The noise tables of the scene's textures.
+    pub texture_tables: TextureTables,
     /// All shapes.
     pub root: Bvh,
-    /// Distance fall-off of lights with positive brightness.
-    pub attenuation: Attenuation,
+    /// Distance fall-off of rays and lights.
+    pub falloff: Falloff,
 }
 
 impl World {

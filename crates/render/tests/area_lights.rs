@@ -10,7 +10,8 @@ use glam::DVec3;
 use prismtext_render::accel::Bvh;
 use prismtext_render::geometry::Ray;
 use prismtext_render::integrator::{Integrator, TraceOptions, TraceState};
-use prismtext_render::light::{Attenuation, Light, LightKind};
+use prismtext_render::light::{Falloff, Light, LightKind};
+use prismtext_render::texture::TextureTables;
 use prismtext_render::material::{Material, Rgb, Surface};
 use prismtext_render::shape::{MaterialId, Polygon, Shape, Sphere};
 use prismtext_render::{Camera, World};
@@ -54,14 +55,16 @@ fn world() -> World {
         lights: vec![Light::new(
             DVec3::new(0.0, 6.0, 0.0),
             Rgb::ONE,
-            LightKind::Sphere {
+            LightKind::Spiral {
                 radius: 1.0,
                 samples: 16,
             },
         )],
         materials: vec![matte],
         root: Bvh::new(shapes),
-        attenuation: Attenuation::none(),
+        falloff: Falloff::none(),
+        surfaces: Vec::new(),
+        texture_tables: TextureTables::rtrace(0),
     }
 }
 

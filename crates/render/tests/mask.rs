@@ -13,7 +13,8 @@ use kurbo::{ParamCurve, Point};
 use prismtext_ppf::{FillRule, Font, Glyph, Segment};
 use prismtext_prism::{Placement, PreparedFigure, PrismInstance};
 use prismtext_render::accel::Bvh;
-use prismtext_render::light::Attenuation;
+use prismtext_render::light::Falloff;
+use prismtext_render::texture::TextureTables;
 use prismtext_render::material::{Material, Rgb, Surface};
 use prismtext_render::sampler::AaOptions;
 use prismtext_render::shape::{GlyphPrism, MaterialId, Shape};
@@ -135,7 +136,9 @@ fn check_glyph(g: &Glyph, rule: FillRule, size: u32) -> (usize, usize) {
         root: Bvh::new(vec![
             Box::new(GlyphPrism::new(inst, MaterialId(0))) as Box<dyn Shape>
         ]),
-        attenuation: Attenuation::none(),
+        falloff: Falloff::none(),
+        surfaces: Vec::new(),
+        texture_tables: TextureTables::rtrace(0),
     };
     let mut opts = RenderOptions::new(size, size);
     opts.aa = AaOptions {

@@ -85,9 +85,10 @@ pub struct Light {
     pub position: DVec3,
     /// Brightness per channel, absolute values of the file's numbers (may exceed 1).
     pub brightness: DVec3,
-    /// True when the file gave a negative brightness (any channel): the light is then not
-    /// attenuated with distance. `brightness` holds the absolute values either way.
-    pub no_attenuation: bool,
+    /// Per channel (r, g, b): true when the file gave a negative brightness, which the original
+    /// reads as "this channel does not fall off with distance". `brightness` holds the absolute
+    /// values either way.
+    pub no_attenuation: [bool; 3],
     /// The record.
     pub location: Location,
 }

@@ -158,7 +158,7 @@ fn layout_quirks() {
     assert!(warnings.is_empty(), "{warnings:?}");
     assert_eq!(scene.lights.len(), 2);
     let l = &scene.lights[1];
-    assert!(l.no_attenuation);
+    assert_eq!(l.no_attenuation, [true; 3]);
     assert_eq!(l.brightness, DVec3::ONE);
     assert_eq!(
         l.kind,

@@ -28,7 +28,7 @@ fn demo_scene() {
     assert_eq!(scene.ambient, DVec3::splat(0.1));
     assert_eq!(scene.lights.len(), 2);
     assert_eq!(scene.lights[1].position, DVec3::new(20.0, 40.0, -7.0));
-    assert!(!scene.lights[0].no_attenuation);
+    assert_eq!(scene.lights[0].no_attenuation, [false; 3]);
     assert_eq!(scene.surfaces.len(), 4);
     match &scene.surfaces[2].kind {
         SurfaceKind::Type1 {

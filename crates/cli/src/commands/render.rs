@@ -6,9 +6,10 @@ use std::process::ExitCode;
 use prismtext_render::build::{build_world, BuildOptions};
 use prismtext_render::picture::Encoding;
 use prismtext_render::text::{FontLibrary, SearchPaths};
-use prismtext_render::World;
 
-use crate::trace::{trace_and_save, CommonArgs};
+use prismtext_render::integrator::ShadingModel;
+
+use crate::trace::{trace_and_save, CommonArgs, Defaults};
 
 /// Render an RTrace SFF scene to PNG or PPM (by the output's extension).
 #[derive(clap::Args, Debug)]
@@ -25,10 +26,11 @@ pub struct Args {
     /// Print scene statistics: primitives, glyph instances, shared figures, memory.
     #[arg(long)]
     pub stats: bool,
-    /// Image width in pixels [default: 640, or from --height and the view's aspect].
+    /// Image width in pixels [RTrace w] [default: 256, or the height when only that is given].
     #[arg(long)]
     pub width: Option<u32>,
-    /// Image height in pixels [default: from the width and the view angles (square pixels)].
+    /// Image height in pixels [RTrace h] [default: 256, or the width when only that is given].
+    /// The view's two angles span the width and the height whatever their ratio, as in RTrace.
     #[arg(long)]
     pub height: Option<u32>,
     #[command(flatten)]
@@ -80,17 +82,24 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     } else {
         Encoding::Direct
     };
-    let size = image_size(&world, args.width, args.height);
-    trace_and_save(&world, &args.common, size, enc, &args.output, |_| ())?;
+    let size = image_size(args.width, args.height);
+    trace_and_save(
+        &world,
+        &args.common,
+        size,
+        Defaults { aa: 0, model: ShadingModel::Strauss },
+        enc,
+        &args.output,
+        |_| (),
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
-/// The image size: explicit sizes win; a missing one follows from the view's aspect.
-fn image_size(world: &World, width: Option<u32>, height: Option<u32>) -> (u32, u32) {
+/// The image size as RTrace chooses it: 256×256 by default, square when only one side is given.
+fn image_size(width: Option<u32>, height: Option<u32>) -> (u32, u32) {
     match (width, height) {
         (Some(w), Some(h)) => (w, h),
-        (Some(w), None) => (w, world.camera.natural_height(w)),
-        (None, Some(h)) => (world.camera.natural_width(h), h),
-        (None, None) => (640, world.camera.natural_height(640)),
+        (Some(s), None) | (None, Some(s)) => (s, s),
+        (None, None) => (256, 256),
     }
 }

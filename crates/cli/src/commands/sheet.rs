@@ -8,7 +8,9 @@ use prismtext_render::picture::Encoding;
 use prismtext_render::quick::{draw_label, label_width, sheet_world, SheetOptions};
 
 use crate::fonts::load_font;
-use crate::trace::{trace_and_save, CommonArgs};
+use prismtext_render::integrator::ShadingModel;
+
+use crate::trace::{trace_and_save, CommonArgs, Defaults};
 
 /// Render every glyph of a font in a grid, each labelled with its name.
 #[derive(clap::Args, Debug)]
@@ -85,6 +87,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         &sheet.world,
         &args.common,
         size,
+        Defaults { aa: 2, model: ShadingModel::Phong },
         Encoding::Direct,
         &args.output,
         |pic| {

@@ -8,7 +8,9 @@ use prismtext_render::picture::{srgb_decode, Encoding};
 use prismtext_render::quick::{text_world, TextSceneOptions};
 
 use crate::fonts::load_font;
-use crate::trace::{trace_and_save, CommonArgs};
+use prismtext_render::integrator::ShadingModel;
+
+use crate::trace::{trace_and_save, CommonArgs, Defaults};
 
 /// Render a string as extruded 3D text standing on a ground plane, camera framed automatically.
 #[derive(clap::Args, Debug)]
@@ -88,6 +90,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         &scene.world,
         &args.common,
         size,
+        Defaults { aa: 2, model: ShadingModel::Phong },
         Encoding::Srgb,
         &args.output,
         |_| (),

@@ -4,6 +4,7 @@
 mod objects;
 
 use std::collections::HashMap;
+use std::sync::Arc;
 
 use glam::DVec3;
 use prismtext_scene as sff;
@@ -11,7 +12,8 @@ use prismtext_scene as sff;
 use crate::accel::Bvh;
 use crate::camera::Camera;
 use crate::error::BuildWarning;
-use crate::light::{Light, LightKind};
+use crate::light::{Falloff, Light, LightKind};
+use crate::texture::{Texture, TextureTables};
 use crate::material::{Material, Rgb, Surface};
 use crate::picture::srgb_decode;
 use crate::shape::MaterialId;
@@ -90,7 +92,7 @@ pub fn build_world(
                     cos_angle: angle_deg.to_radians().cos(),
                     factor: *factor,
                 },
-                sff::LightKind::Extended { radius, samples } => LightKind::Sphere {
+                sff::LightKind::Extended { radius, samples } => LightKind::Extended {
                     radius: *radius,
                     samples: (*samples).max(1),
                 },
@@ -103,14 +105,12 @@ pub fn build_world(
                     u: *v1,
                     v: *v2,
                     n_u: (*samples1).max(1),
-                    n_v: (*samples2).max(1),
+                    n_v: *samples2,
                 },
             };
-            let b = if l.no_attenuation {
-                -l.brightness
-            } else {
-                l.brightness
-            };
+            let sign = |off: bool| if off { -1.0 } else { 1.0 };
+            let [nr, ng, nb] = l.no_attenuation;
+            let b = l.brightness * Rgb::new(sign(nr), sign(ng), sign(nb));
             // Brightness may exceed 1: decode each channel's fraction only in linear mode.
             let b = if opts.srgb {
                 Rgb::new(
@@ -160,18 +160,26 @@ pub fn build_world(
             } => Surface::type2(signed(*color), *smoothness, *metalness, *transmission),
         })
         .collect();
+    let scene_dir = scene
+        .path
+        .as_deref()
+        .and_then(|p| p.parent())
+        .unwrap_or(std::path::Path::new("."))
+        .to_path_buf();
     let mut ctx = objects::Context {
         surfaces: &surfaces,
         materials: Vec::new(),
         material_ids: HashMap::new(),
+        texture_lists: Vec::new(),
         fonts,
         opts,
         report: BuildReport::default(),
-        texture_kinds_warned: Vec::new(),
+        prepared: HashMap::new(),
+        scene_dir: &scene_dir,
     };
     let mut shapes = Vec::new();
     for o in &scene.objects {
-        shapes.extend(ctx.object(o, None)?);
+        shapes.extend(ctx.object(o, None, &objects::Inherited::default())?);
     }
     let (n, bytes) = ctx.fonts.prepared();
     let mut report = ctx.report;
@@ -184,8 +192,10 @@ pub fn build_world(
         ambient: col(scene.ambient),
         lights,
         materials,
+        surfaces,
+        texture_tables: TextureTables::rtrace(0),
         root: Bvh::new(shapes),
-        attenuation: crate::light::Attenuation::rtrace((v.look - v.eye).length()),
+        falloff: Falloff::rtrace((v.look - v.eye).length()),
     };
     Ok((world, report))
 }
@@ -198,12 +208,9 @@ fn lin(v: f64) -> f64 {
     }
 }
 
-/// Material ids are dense indices into the world's table; one per (surface, refraction) pair.
-pub(crate) fn material_key(surface: u32, ior: f64) -> (u32, u64) {
-    (surface, ior.to_bits())
-}
-
-pub(crate) type MaterialTable = HashMap<(u32, u64), MaterialId>;
+/// Material ids are dense indices into the world's table; one per (surface, refraction,
+/// texture list) triple.
+pub(crate) type MaterialTable = HashMap<(u32, u64, usize), MaterialId>;
 
 pub(crate) fn push_material(
     materials: &mut Vec<Material>,
@@ -211,14 +218,23 @@ pub(crate) fn push_material(
     surfaces: &[Surface],
     surface: u32,
     ior: f64,
+    textures: Option<(usize, Arc<[Texture]>)>,
 ) -> Option<MaterialId> {
-    let key = material_key(surface, ior);
+    let key = (
+        surface,
+        ior.to_bits(),
+        textures.as_ref().map_or(usize::MAX, |t| t.0),
+    );
     if let Some(&id) = ids.get(&key) {
         return Some(id);
     }
     let s = *surfaces.get((surface as usize).checked_sub(1)?)?;
     let id = MaterialId(materials.len() as u32);
-    materials.push(Material::plain(s, if ior > 0.0 { ior } else { 1.0 }));
+    let mut m = Material::plain(s, if ior > 0.0 { ior } else { 1.0 });
+    if let Some((_, list)) = textures {
+        m.textures = list;
+    }
+    materials.push(m);
     ids.insert(key, id);
     Some(id)
 }

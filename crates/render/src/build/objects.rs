@@ -6,6 +6,9 @@
 use glam::DVec3;
 use prismtext_scene as sff;
 
+use std::path::Path;
+use std::sync::Arc;
+
 use super::{push_material, BuildOptions, BuildReport, MaterialTable};
 use crate::accel::Bvh;
 use crate::error::{BuildWarning, BuildWarningKind, ObjectError};
@@ -16,19 +19,37 @@ use crate::shape::{
     Transformed, Triangle,
 };
 use crate::text::{layout_run, FontLibrary, TextError, TextSettings};
+use crate::texture::Texture;
 use crate::RenderError;
-
-/// Texture kinds this renderer applies (the others are named in one warning each).
-const IMPLEMENTED_TEXTURES: &[u32] = &[0];
 
 pub(super) struct Context<'a> {
     pub surfaces: &'a [Surface],
     pub materials: Vec<Material>,
     pub material_ids: MaterialTable,
+    /// The texture lists of the objects that have one (materials refer to them by index).
+    pub texture_lists: Vec<Arc<[Texture]>>,
     pub fonts: &'a mut FontLibrary,
     pub opts: &'a BuildOptions,
     pub report: BuildReport,
-    pub texture_kinds_warned: Vec<u32>,
+    /// Objects whose texture list is prepared: the object's address → its list's index.
+    pub prepared: std::collections::HashMap<usize, usize>,
+    /// Image maps are read relative to the scene's folder.
+    pub scene_dir: &'a Path,
+}
+
+/// What a CSG or list node passes down to its members (RTrace: the outermost node with a
+/// surface, a refraction index or textures of its own decides them for every member hit
+/// through it).
+#[derive(Clone, Copy, Debug, Default)]
+pub(super) struct Inherited {
+    /// A node's non-zero surface number.
+    surface: Option<u32>,
+    /// A node's refraction index (≥ 1).
+    ior: Option<f64>,
+    /// A node's texture list (index into `texture_lists`).
+    textures: Option<usize>,
+    /// Inside a list node: members' own textures do not apply (a list shades with its own).
+    in_list: bool,
 }
 
 fn err(o: &sff::Object, kind: ObjectError) -> RenderError {
@@ -56,13 +77,29 @@ fn affine_of(t: &sff::Transform) -> Option<Affine> {
 }
 
 impl Context<'_> {
-    fn material(&mut self, o: &sff::Object, surface: u32) -> Result<MaterialId, RenderError> {
+    /// The material of a primitive of `o` whose own surface number is `surface`, under what
+    /// its nodes pass down.
+    fn material(
+        &mut self,
+        o: &sff::Object,
+        surface: u32,
+        inh: &Inherited,
+    ) -> Result<MaterialId, RenderError> {
+        let surface = inh.surface.unwrap_or(surface);
+        let ior = inh.ior.unwrap_or(o.refraction);
+        let textures = match inh.textures {
+            Some(t) => Some(t),
+            None if inh.in_list => None,
+            None => self.own_textures(o)?,
+        };
+        let list = textures.map(|i| (i, self.texture_lists[i].clone()));
         push_material(
             &mut self.materials,
             &mut self.material_ids,
             self.surfaces,
             surface,
-            o.refraction,
+            ior,
+            list,
         )
         .ok_or_else(|| {
             err(
@@ -82,20 +119,44 @@ impl Context<'_> {
         });
     }
 
-    fn textures(&mut self, o: &sff::Object) {
-        for t in &o.textures {
-            let code = t.kind.code();
-            if !IMPLEMENTED_TEXTURES.contains(&code) && !self.texture_kinds_warned.contains(&code) {
-                self.texture_kinds_warned.push(code);
-                self.warn(
-                    &t.location,
-                    BuildWarningKind::TextureNotImplemented {
-                        name: t.kind.name(),
-                        code,
-                    },
-                );
-            }
+    /// The index of `o`'s own texture list, prepared once per object; `None` without textures.
+    fn own_textures(&mut self, o: &sff::Object) -> Result<Option<usize>, RenderError> {
+        if o.textures.is_empty() {
+            return Ok(None);
         }
+        let key = o as *const sff::Object as usize;
+        if let Some(&i) = self.prepared.get(&key) {
+            return Ok(Some(i));
+        }
+        let list = o
+            .textures
+            .iter()
+            .map(|t| {
+                Texture::prepare(t, self.scene_dir).map_err(|source| RenderError::Texture {
+                    location: t.location.clone(),
+                    kind: t.kind.name(),
+                    source,
+                })
+            })
+            .collect::<Result<Vec<_>, _>>()?;
+        self.texture_lists.push(Arc::from(list));
+        let i = self.texture_lists.len() - 1;
+        self.prepared.insert(key, i);
+        Ok(Some(i))
+    }
+
+    /// What a CSG or list node `o` passes to its members, on top of what it inherited.
+    fn inherit(&mut self, o: &sff::Object, inh: &Inherited, list: bool) -> Result<Inherited, RenderError> {
+        let textures = match inh.textures {
+            Some(t) => Some(t),
+            None => self.own_textures(o)?,
+        };
+        Ok(Inherited {
+            surface: inh.surface.or((o.surface != 0).then_some(o.surface)),
+            ior: inh.ior.or((o.refraction >= 1.0).then_some(o.refraction)),
+            textures,
+            in_list: inh.in_list || list,
+        })
     }
 
     /// The shapes of one object under the parent transform `parent`.
@@ -103,8 +164,8 @@ impl Context<'_> {
         &mut self,
         o: &sff::Object,
         parent: Option<Affine>,
+        inh: &Inherited,
     ) -> Result<Vec<Box<dyn Shape>>, RenderError> {
-        self.textures(o);
         let xf = match (&o.transform, parent) {
             (None, p) => p,
             (Some(t), p) => {
@@ -130,14 +191,14 @@ impl Context<'_> {
                 if radius.is_nan() || *radius <= 0.0 {
                     return Err(err(o, ObjectError::SphereRadius { radius: *radius }));
                 }
-                let m = self.material(o, o.surface)?;
+                let m = self.material(o, o.surface, inh)?;
                 out.push(wrap(Box::new(Sphere::new(*center, *radius, m))));
             }
             sff::ObjectKind::Box { center, half_size } => {
                 if half_size.is_nan() || half_size.min_element() <= 0.0 {
                     return Err(err(o, ObjectError::BoxSize));
                 }
-                let m = self.material(o, o.surface)?;
+                let m = self.material(o, o.surface, inh)?;
                 out.push(wrap(Box::new(Cuboid::new(*center, *half_size, m))));
             }
             sff::ObjectKind::ConeCylinder {
@@ -146,13 +207,13 @@ impl Context<'_> {
                 apex,
                 apex_radius,
             } => {
-                let m = self.material(o, o.surface)?;
+                let m = self.material(o, o.surface, inh)?;
                 let c = Cone::new(*base, *base_radius, *apex, *apex_radius, m)
                     .ok_or_else(|| err(o, ObjectError::DegenerateCone))?;
                 out.push(wrap(Box::new(c)));
             }
             sff::ObjectKind::Patches(ps) => {
-                let m = self.material(o, o.surface)?;
+                let m = self.material(o, o.surface, inh)?;
                 for idx in &ps.patches {
                     let b = idx.map(|i| point(ps.vertices[i as usize] * ps.scale + ps.origin));
                     let patch = BicubicPatch::from_boundary(b);
@@ -162,7 +223,7 @@ impl Context<'_> {
                 }
             }
             sff::ObjectKind::Polygons(ps) => {
-                let m = self.material(o, o.surface)?;
+                let m = self.material(o, o.surface, inh)?;
                 let mut degenerate = 0;
                 for poly in &ps.polygons {
                     let verts: Vec<DVec3> = poly
@@ -198,7 +259,7 @@ impl Context<'_> {
                     } else {
                         o.surface
                     };
-                    let m = self.material(o, surface)?;
+                    let m = self.material(o, surface, inh)?;
                     let p = t.vertices.map(|v| point(v * ts.scale + ts.origin));
                     let n = t.normals.map(normal_map);
                     match Triangle::new(p, n, m) {
@@ -214,7 +275,7 @@ impl Context<'_> {
                 }
             }
             sff::ObjectKind::Text(runs) => {
-                let m = self.material(o, o.surface)?;
+                let m = self.material(o, o.surface, inh)?;
                 for run in runs {
                     self.text_run(run, m, xf, &mut out).map_err(|source| {
                         RenderError::SceneText {
@@ -226,8 +287,9 @@ impl Context<'_> {
                 }
             }
             sff::ObjectKind::Csg { op, left, right } => {
-                let a = self.union(left, xf)?;
-                let b = self.union(right, xf)?;
+                let inh = self.inherit(o, inh, false)?;
+                let a = self.union(left, xf, &inh)?;
+                let b = self.union(right, xf, &inh)?;
                 let op = match op {
                     sff::CsgOp::Union => CsgOp::Union,
                     sff::CsgOp::Difference => CsgOp::Difference,
@@ -241,8 +303,9 @@ impl Context<'_> {
                 }
             }
             sff::ObjectKind::List(children) => {
+                let inh = self.inherit(o, inh, true)?;
                 for c in children {
-                    out.extend(self.object(c, xf)?);
+                    out.extend(self.object(c, xf, &inh)?);
                 }
             }
         }
@@ -254,10 +317,11 @@ impl Context<'_> {
         &mut self,
         objs: &[sff::Object],
         xf: Option<Affine>,
+        inh: &Inherited,
     ) -> Result<Option<Box<dyn Shape>>, RenderError> {
         let mut shapes = Vec::new();
         for o in objs {
-            shapes.extend(self.object(o, xf)?);
+            shapes.extend(self.object(o, xf, inh)?);
         }
         Ok(match shapes.len() {
             0 => None,
@@ -383,31 +447,5 @@ mod tests {
             .to_string()
             .starts_with("s.sff:16:1: the transform is singular"));
         assert!(e.source().is_none());
-    }
-
-    #[test]
-    fn unimplemented_textures_warn_once_with_their_code() {
-        // Two spheres with a MARBLE texture (type 4): one warning, at the first texture.
-        let marble = "64 4 0 1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n";
-        let report = build(&format!("1 1 1 0 0 0 1\n{marble}1 1 1 3 0 0 1\n{marble}\n")).unwrap();
-        assert_eq!(report.warnings.len(), 1, "{:?}", report.warnings);
-        let w = &report.warnings[0];
-        assert_eq!(
-            w.kind,
-            BuildWarningKind::TextureNotImplemented {
-                name: "MARBLE",
-                code: 4
-            }
-        );
-        assert_eq!(
-            (w.kind.code(), w.kind.name()),
-            ("W0401", "texture-not-implemented")
-        );
-        assert_eq!(w.location.line, 17);
-        assert!(
-            w.to_string()
-                .starts_with("s.sff:17:1: warning: texture MARBLE (type 4)"),
-            "{w}"
-        );
     }
 }

@@ -1,72 +1,103 @@
-//! The Whitted integrator: direct light with shadows from every light, mirror reflection and
-//! refraction, recursively. Which rays are traced is decided here; what a surface does with
-//! the light is [`crate::shading`]'s, and how a ray finds the geometry [`SceneAccel`]'s.
+//! The Whitted integrator of RTrace (`../shared/spec/rtrace-semantics.md` §4–6): at every hit,
+//! refraction, mirror reflection, ambient and the lights, in that order; every segment that
+//! hits is darkened by the fall-off of its length. Which rays are traced is decided here; what
+//! a surface does with the light is [`crate::shading`]'s, and how a ray finds the geometry
+//! [`SceneAccel`]'s.
 //!
-//! Submodules: `options` ([`TraceOptions`]), `state` (per-thread [`TraceState`] and
-//! [`RayStats`]), `media` (the refraction indices around a ray).
+//! Submodules: `options` ([`TraceOptions`] and RTrace's modes), `state` (per-thread
+//! [`TraceState`] and [`RayStats`]), `lights` (the brightness a light brings to a point:
+//! sampling, shadows, translucent shadows).
 
 use glam::DVec3;
 
 use crate::accel::{Buffers, SceneAccel};
 use crate::geometry::{robust, Ray};
-use crate::light::{Light, LightKind, SphereSpiral};
+use crate::light::{Falloff, Sampling, SphereSpiral};
 use crate::material::Rgb;
-use crate::shading::Coefficients;
-use crate::random::{hash64, point_hash, unit_f64};
-use crate::shading;
+use crate::shading::{self, any_above, Shader, EPSILON};
 use crate::shape::Shape;
+use crate::texture::{self, TexturePoint};
 use crate::world::World;
 
-mod media;
+mod lights;
 pub mod options;
 pub mod state;
 
-use media::Media;
-pub use options::{TraceOptions, ADAPTIVE_MIN_SAMPLES, PROBES, RTRACE_AMBIENT_FACTOR};
+pub use options::{
+    LightMode, NormalMode, ShadingModel, TraceOptions, ADAPTIVE_MIN_SAMPLES, PROBES,
+};
 pub use state::{RayStats, TraceState};
 
 /// Traces rays through a world.
 pub struct Integrator<'w> {
     world: &'w World,
     opts: TraceOptions,
-    /// The surface coefficients of each material, derived once when the integrator is made.
-    coefficients: Vec<Coefficients>,
+    /// The fall-off in force (the world's, or the focal distance's).
+    falloff: Falloff,
+    /// How each light is sampled in this picture.
+    sampling: Vec<Sampling>,
+    /// Per material: whether one of its textures perturbs normals.
+    modifies_normal: Vec<bool>,
     /// The world's geometry, with the buffers the options ask for.
     accel: SceneAccel<'w>,
-    /// Some light is jittered (see [`Integrator::uses_seeds`]).
+    /// Some light is sampled at random points (see [`Integrator::uses_seeds`]).
     uses_seeds: bool,
-    /// The sample spiral of the sphere lights.
+    /// The sample spiral of the spiral lights.
     spiral: SphereSpiral,
 }
 
-/// Salt of the per-point turn of a sphere light's spiral in [`point_hash`] ("SPIN").
-const SPIN_SALT: u64 = 0x5350_494e;
+/// A surface point being shaded, with what every light needs.
+struct ShadePoint<'w> {
+    /// The shading point (moved by a bump3 texture).
+    p: DVec3,
+    p_err: DVec3,
+    /// Geometric normal (either side): shadow and secondary rays are offset along it.
+    ng: DVec3,
+    /// The shading normal, oriented (and textured).
+    n: DVec3,
+    /// The leaf hit, when it is flat (it cannot shadow itself).
+    flat_leaf: Option<&'w dyn Shape>,
+    no_shadow: bool,
+    level: u32,
+    seed: u64,
+}
 
 impl<'w> Integrator<'w> {
-    /// Creates an integrator.
-    pub fn new(world: &'w World, opts: TraceOptions) -> Self {
-        let coefficients = world
-            .materials
-            .iter()
-            .map(|m| Coefficients::of(&m.surface))
-            .collect();
+    /// Creates an integrator for pictures whose pixel diagonal, on the plane at the gaze
+    /// distance, is `pixel_distance` world units (it decides area lights' sample counts).
+    pub fn new(world: &'w World, opts: TraceOptions, pixel_distance: f64) -> Self {
+        let falloff = match opts.focal_distance {
+            Some(f) if f > 0.0 => Falloff::rtrace(f),
+            _ => world.falloff,
+        };
         let buffers = match (opts.light_buffers, opts.shadows) {
             (false, _) => Buffers::None,
             (true, false) => Buffers::Eye,
             (true, true) => Buffers::EyeAndLights,
         };
+        let sampling: Vec<Sampling> = world
+            .lights
+            .iter()
+            .map(|l| l.sampling(pixel_distance, &falloff))
+            .collect();
         Integrator {
             world,
             opts,
-            coefficients,
+            falloff,
+            uses_seeds: sampling.iter().any(|s| *s != Sampling::Point),
+            sampling,
+            modifies_normal: world
+                .materials
+                .iter()
+                .map(|m| m.textures.iter().any(|t| t.modifies_normal()))
+                .collect(),
             accel: SceneAccel::new(&world.root, world.camera.eye(), &world.lights, buffers),
-            uses_seeds: world.lights.iter().any(|l| l.is_jittered()),
             spiral: SphereSpiral::new(&world.lights),
         }
     }
 
-    /// Whether the picture depends on the samples' seeds (some light is jittered); when not,
-    /// a sampler may pass any seed.
+    /// Whether the picture depends on the samples' seeds (some light is sampled at random
+    /// points); when not, a sampler may pass any seed.
     #[inline]
     pub fn uses_seeds(&self) -> bool {
         self.uses_seeds
@@ -76,205 +107,197 @@ impl<'w> Integrator<'w> {
     /// jitter).
     pub fn trace_primary(&self, ray: &Ray, seed: u64, st: &mut TraceState<'w>) -> Rgb {
         st.stats.primary += 1;
-        self.trace(ray, 0, 1.0, Media::AIR, seed, st)
+        self.trace(ray, 0, Rgb::ONE, false, seed, st)
     }
 
+    /// The colour along a ray: the background on a miss, else the hit's shade darkened by the
+    /// fall-off of the segment's length. `weight`: the ray's per-channel weight in the pixel;
+    /// `inside`: RTrace's inside flag (toggled by each refraction).
     fn trace(
         &self,
         ray: &Ray,
-        depth: u32,
-        weight: f64,
-        media: Media,
+        level: u32,
+        weight: Rgb,
+        inside: bool,
+        seed: u64,
+        st: &mut TraceState<'w>,
+    ) -> Rgb {
+        let Some(hit) = self.accel.intersect(ray) else {
+            return self.world.background;
+        };
+        let len = ray.dir.length();
+        let c = self.shade(ray, &hit, len, level, weight, inside, seed, st);
+        c * self.falloff.factor(hit.t * len)
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn shade(
+        &self,
+        ray: &Ray,
+        hit: &crate::shape::Hit<'w>,
+        len: f64,
+        level: u32,
+        weight: Rgb,
+        inside: bool,
         seed: u64,
         st: &mut TraceState<'w>,
     ) -> Rgb {
         let world = self.world;
-        let Some(hit) = self.accel.intersect(ray) else {
-            return world.background;
-        };
-        // A flat leaf cannot shadow its own surface: shadow rays need not test it. (Asked
-        // first: a call made later, with many numbers live, spills them all around it.)
+        let opts = &self.opts;
+        // A flat leaf cannot shadow its own surface: shadow rays need not test it.
         let flat_leaf = (hit.xf.is_none() && hit.leaf.is_flat()).then_some(hit.leaf as &dyn Shape);
         let s = hit.surface(ray);
-        let (Some(mat), Some(k)) = (
-            world.materials.get(s.material.0 as usize),
-            self.coefficients.get(s.material.0 as usize),
-        ) else {
+        let mid = s.material.0 as usize;
+        let Some(mat) = world.materials.get(mid) else {
             return world.background;
         };
-        let dir = ray.dir.normalize();
-        // Signs from the ray's own direction: the unit one waits on a square root and a
-        // division, and only specular light and secondary rays need it.
-        let shading::Facing {
-            from_outside,
-            ng,
-            ns,
-        } = shading::facing(s.ng, s.ns, ray.dir);
-
-        let mut color = shading::ambient(world.ambient, k, self.opts.ambient_factor);
-        let mut at = ShadePoint {
-            p: s.p,
-            p_err: s.p_err,
-            ng,
-            ns,
-            view: -dir,
-            k,
-            has_spec: k.specular.max_element() > 0.0,
-            depth,
-            seed,
-            spin: (1.0, 0.0),
-            flat_leaf,
+        let v = ray.dir / len;
+        // The mirror direction and the orientation come from the raw normal.
+        let n0 = s.ns;
+        let mut k = -2.0 * v.dot(n0);
+        let mut r = (v + n0 * k).normalize();
+        let flip = match opts.normal_mode {
+            NormalMode::FaceRay => k < 0.0,
+            NormalMode::InsideOnly => k < 0.0 && inside,
         };
-        for (li, light) in world.lights.iter().enumerate() {
-            let n = light.sample_count();
-            // The turn of a sphere light's sample spiral at this point.
-            at.spin = if matches!(light.kind, LightKind::Sphere { .. }) {
-                SphereSpiral::turn(unit_f64(point_hash(seed, depth, li, SPIN_SALT)))
-            } else {
-                (1.0, 0.0)
-            };
-            let mut sum = Rgb::ZERO;
-            // Adaptive: probe samples spread over the light's strata go first. None lit: the
-            // light is blocked here. All lit: the other samples are shaded but not traced.
-            let adaptive = self.opts.adaptive_area_lights && n >= ADAPTIVE_MIN_SAMPLES;
-            let probe = |k: u32| k * (n - 1) / (PROBES - 1);
-            let mut trace = true;
-            if adaptive {
-                let mut lit = 0;
-                for k in 0..PROBES {
-                    if let Some(c) = self.light_sample(&at, light, li, probe(k), true, st) {
-                        sum += c;
-                        lit += 1;
+        let n_o = if flip { -n0 } else { n0 };
+        let mut n = n_o;
+        let mut p = s.p;
+        let mut surface = mat.surface;
+        let textured = opts.textures && !mat.textures.is_empty();
+        let check_normals = textured && opts.texture_normals && self.modifies_normal[mid];
+        if textured {
+            let mut at = TexturePoint { q: p, p, n };
+            texture::apply(
+                &mat.textures,
+                &world.texture_tables,
+                &world.surfaces,
+                &mut at,
+                &mut surface,
+            );
+            p = at.p;
+            n = at.n;
+            if check_normals {
+                k = -2.0 * v.dot(n);
+                let r2 = (v + n * k).normalize();
+                if r2.dot(n_o) < EPSILON {
+                    n = n_o;
+                } else {
+                    r = r2;
+                }
+            }
+        }
+        if surface.emitter {
+            return surface.color * -v.dot(n);
+        }
+        let mut sh = Shader::new(opts.model, surface, 0.5 * k);
+        let at = ShadePoint {
+            p,
+            p_err: s.p_err,
+            ng: s.ng,
+            n,
+
+            flat_leaf,
+            no_shadow: surface.no_shadow,
+            level,
+            seed,
+        };
+        let mut color = Rgb::ZERO;
+        let deeper = level + 1 < opts.shading_levels;
+        // Refraction (total internal reflection moves the transmitted weight to the mirror).
+        let kt = surface.transmission;
+        let mut refracted = None;
+        if deeper && any_above(kt, EPSILON) {
+            let w = weight * kt;
+            if any_above(w, opts.shading_threshold) {
+                match shading::refract(v, n, inside, mat.ior) {
+                    Some(t) => {
+                        let t = t.normalize();
+                        refracted = Some(t);
+                        st.stats.secondary += 1;
+                        let ray_t = robust::spawn(p, s.p_err, s.ng, t);
+                        let c = self.trace(&ray_t, level + 1, w, !inside, child(seed, 1), st);
+                        color += c * sh.refraction_weight(v, n, t);
                     }
-                }
-                if lit == 0 {
-                    continue;
-                }
-                trace = lit < PROBES;
-            }
-            let mut next_probe = 0;
-            for i in 0..n {
-                if adaptive && next_probe < PROBES && i == probe(next_probe) {
-                    next_probe += 1;
-                    continue;
-                }
-                if let Some(c) = self.light_sample(&at, light, li, i, trace, st) {
-                    sum += c;
+                    None => sh.total_internal_reflection(),
                 }
             }
-            // (No division for the one sample of a point light.)
-            color += if n == 1 { sum } else { sum / n as f64 };
         }
-
-        if depth + 1 >= self.opts.max_depth {
-            return color;
-        }
-        // Transmission (with total internal reflection folded into the reflection weight).
-        let mut refl_w = k.reflection;
-        let tw = weight * k.transmission.max_element();
-        if tw > self.opts.min_weight {
-            let (n1, n2, media_t) = if from_outside {
-                (media.current(), mat.ior, media.push(mat.ior))
-            } else {
-                (media.current(), media.outer(), media.pop())
-            };
-            match shading::refract(dir, ns, n1 / n2) {
-                Some(t) => {
-                    st.stats.secondary += 1;
-                    let r = robust::spawn(s.p, s.p_err, ng, t);
-                    color += k.transmission
-                        * self.trace(&r, depth + 1, tw, media_t, hash64(seed ^ 0x7472), st);
-                }
-                None => refl_w += k.transmission,
+        // Mirror reflection.
+        if deeper && any_above(sh.ks_raw, EPSILON) {
+            let w = weight * sh.ks_raw;
+            if any_above(w, opts.shading_threshold) {
+                st.stats.secondary += 1;
+                let ray_r = robust::spawn(p, s.p_err, s.ng, r);
+                let c = self.trace(&ray_r, level + 1, w, inside, child(seed, 2), st);
+                color += c * sh.mirror_weight(n, r);
             }
         }
-        let rw = weight * refl_w.max_element();
-        if rw > self.opts.min_weight {
-            st.stats.secondary += 1;
-            let r = robust::spawn(s.p, s.p_err, ng, shading::mirror(dir, ns, ng));
-            color += refl_w * self.trace(&r, depth + 1, rw, media, hash64(seed ^ 0x7266), st);
-        }
-        color
-    }
-
-    /// The light that sample `i` of light `li` brings to a surface point: `None` when the
-    /// light is behind the surface, outside its cone, or (with `shadow`, when shadows are on)
-    /// blocked.
-    #[inline]
-    fn light_sample(
-        &self,
-        at: &ShadePoint<'_, 'w>,
-        light: &Light,
-        li: usize,
-        i: u32,
-        shadow: bool,
-        st: &mut TraceState<'w>,
-    ) -> Option<Rgb> {
-        let lp = if light.is_jittered() {
-            let h = point_hash(at.seed, at.depth, li, i as u64);
-            // (A sphere light's longitude comes from the spiral: no second jitter value.)
-            let jv = if matches!(light.kind, LightKind::Planar { .. }) {
-                unit_f64(hash64(h))
+        color += sh.ambient(world.ambient);
+        // The lights.
+        let kd_raw = surface.diffuse;
+        for (li, light) in world.lights.iter().enumerate() {
+            let to = light.position - p;
+            let dist = to.length();
+            let l = to / dist;
+            let mut c = n.dot(l);
+            if check_normals && ((n_o.dot(l) < 0.0) == (c > 0.0)) {
+                c = -c;
+            }
+            let opposite = c < 0.0;
+            let lit_behind = refracted.is_some() && opts.light_mode == LightMode::Refractive;
+            if opposite && lit_behind {
+                c = -c;
+            }
+            let mut intensity = None;
+            let diffuse = if c > EPSILON && any_above(kd_raw, EPSILON) {
+                let i = light.intensity(l);
+                intensity = Some(i);
+                c * i
             } else {
                 0.0
             };
-            light.sample_point(i, unit_f64(h), jv, self.spiral.longitude(i, at.spin))
-        } else {
-            light.position
-        };
-        let to_light = lp - at.p;
-        // A light behind the geometric surface cannot reach it, whatever the shading normal
-        // says. Signs first, on the unnormalised direction (false for a zero or NaN one): the
-        // square root and the division are left until the sample is known to count.
-        if !(at.ns.dot(to_light) > 0.0 && at.ng.dot(to_light) > 0.0) {
-            return None;
-        }
-        let cone = if light.has_cone() {
-            light.cone_factor(-to_light.normalize())
-        } else {
-            1.0
-        };
-        if cone <= 0.0 {
-            return None;
-        }
-        if shadow && self.opts.shadows {
-            st.stats.shadow += 1;
-            let (sray, tmax) = robust::spawn_to(at.p, at.p_err, at.ng, lp);
-            if self
-                .accel
-                .occluded(&sray, tmax, li, at.flat_leaf, &mut st.shadows)
-            {
-                return None;
+            let mut h = 0.0;
+            if any_above(sh.ks_raw, EPSILON) {
+                h = match (opposite, refracted) {
+                    (false, _) => r.dot(l),
+                    (true, Some(t)) if lit_behind => t.dot(l),
+                    _ => 0.0,
+                };
+                if h > EPSILON {
+                    let i = intensity.unwrap_or_else(|| light.intensity(l));
+                    h = if i > EPSILON {
+                        h.powf(surface.exponent) * i
+                    } else {
+                        0.0
+                    };
+                } else {
+                    h = 0.0;
+                }
+            }
+            if diffuse < EPSILON && h < EPSILON {
+                continue;
+            }
+            let b = self.brightness(&at, li, l, dist, st);
+            let (dfac, kd) = sh.diffuse(diffuse);
+            let spec = sh.highlight(diffuse);
+            for ch in 0..3 {
+                if b[ch] > EPSILON {
+                    if dfac[ch] > EPSILON {
+                        color[ch] += dfac[ch] * b[ch] * kd[ch];
+                    }
+                    if h > EPSILON {
+                        color[ch] += h * b[ch] * spec[ch];
+                    }
+                }
             }
         }
-        let dist = to_light.length();
-        // One division: three would wait on the square root three times.
-        let l = to_light * (1.0 / dist);
-        let ndl = at.ns.dot(l);
-        if ndl.is_nan() || ndl <= 0.0 {
-            return None;
-        }
-        let fall = light.falloff(dist, &self.world.attenuation);
-        let c = shading::direct(at.k, at.has_spec, at.ns, at.view, l, ndl);
-        Some(light.color * fall * cone * c)
+        color
     }
 }
 
-/// A surface point being shaded, with what every light sample needs.
-struct ShadePoint<'k, 'w> {
-    p: DVec3,
-    p_err: DVec3,
-    /// Geometric and shading normals, facing the viewer.
-    ng: DVec3,
-    ns: DVec3,
-    /// Unit vector toward the viewer.
-    view: DVec3,
-    k: &'k Coefficients,
-    has_spec: bool,
-    depth: u32,
-    seed: u64,
-    /// `(cos, sin)` of the turn of the current sphere light's sample spiral.
-    spin: (f64, f64),
-    /// The leaf hit, when it is flat.
-    flat_leaf: Option<&'w dyn Shape>,
+/// The seed of a child ray of the sample `seed` (1: refracted, 2: reflected).
+#[inline]
+fn child(seed: u64, which: u64) -> u64 {
+    crate::random::hash64(seed ^ which.wrapping_mul(0x9e37_79b9_7f4a_7c15))
 }

@@ -7,7 +7,8 @@ use glam::DVec3;
 
 use crate::accel::Bvh;
 use crate::camera::Camera;
-use crate::light::Attenuation;
+use crate::light::Falloff;
+use crate::texture::TextureTables;
 use crate::light::{Light, LightKind};
 use crate::material::{Material, Rgb, Surface};
 use crate::shape::{GlyphPrism, MaterialId, Shape};
@@ -178,7 +179,9 @@ pub fn sheet_world(
         lights,
         materials,
         root: Bvh::new(shapes),
-        attenuation: Attenuation::none(),
+        falloff: Falloff::none(),
+        surfaces: Vec::new(),
+        texture_tables: TextureTables::rtrace(0),
     };
     Ok(SheetLayout {
         world,

@@ -8,7 +8,8 @@ use glam::DVec3;
 use crate::accel::Bvh;
 use crate::camera::Camera;
 use crate::geometry::Aabb;
-use crate::light::Attenuation;
+use crate::light::Falloff;
+use crate::texture::TextureTables;
 use crate::light::{Light, LightKind};
 use crate::material::{Material, Rgb, Surface};
 use crate::shape::{GlyphPrism, MaterialId, Polygon, Shape};
@@ -144,7 +145,7 @@ pub fn text_world(
         Light::new(
             center + DVec3::new(-0.45 * s, 1.1 * s, 1.3 * s),
             Rgb::splat(0.85),
-            LightKind::Sphere {
+            LightKind::Spiral {
                 radius: 0.12 * s,
                 samples: 16,
             },
@@ -187,7 +188,9 @@ pub fn text_world(
         lights,
         materials,
         root: Bvh::new(shapes),
-        attenuation: Attenuation::none(),
+        falloff: Falloff::none(),
+        surfaces: Vec::new(),
+        texture_tables: TextureTables::rtrace(0),
     };
     Ok(TextScene {
         world,

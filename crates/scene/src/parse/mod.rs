@@ -289,7 +289,8 @@ fn read_light(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Light> {
             v1: cur.vec3("planar light vector 1")?,
             v2: cur.vec3("planar light vector 2")?,
             samples1: count(cur, "planar light samples 1")?,
-            samples2: count(cur, "planar light samples 2")?,
+            // 0 is allowed here: the original then samples a segment along vector 1.
+            samples2: count_from(cur, "planar light samples 2", 0)?,
         },
     };
     p.end_record(cur, &location, "light");
@@ -297,7 +298,7 @@ fn read_light(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Light> {
         kind,
         position,
         brightness: raw.abs(),
-        no_attenuation: raw.min_element() < 0.0,
+        no_attenuation: [raw.x < 0.0, raw.y < 0.0, raw.z < 0.0],
         location,
     })
 }
@@ -356,12 +357,17 @@ pub(crate) fn positive(cur: &mut Cursor<'_>, what: &str) -> Res<f64> {
 
 /// A count (rounded like the original), at least 1.
 pub(crate) fn count(cur: &mut Cursor<'_>, what: &str) -> Res<u32> {
+    count_from(cur, what, 1)
+}
+
+/// A count of at least `min`.
+pub(crate) fn count_from(cur: &mut Cursor<'_>, what: &str, min: i64) -> Res<u32> {
     let at = cur.clone_pos();
     let v = cur.integer(&format!("a number for the {what}"))?;
-    if !(1..=u32::MAX as i64).contains(&v) {
+    if !(min..=u32::MAX as i64).contains(&v) {
         cur.restore(at);
         cur.skip_ws();
-        return Err(cur.error(format!("the {what} must be at least 1, found {v}")));
+        return Err(cur.error(format!("the {what} must be at least {min}, found {v}")));
     }
     Ok(v as u32)
 }
