@@ -57,6 +57,15 @@ pub struct CommonArgs {
     /// objects list and a Textures section).
     #[arg(long)]
     pub no_textures: bool,
+    /// Shading levels below N use distributed ambient light (bundles of diffuse and glossy
+    /// rays) instead of the constant ambient term [RTrace d].
+    #[arg(long, default_value_t = 0, value_name = "N",
+          value_parser = clap::value_parser!(u32).range(0..=64))]
+    pub ambient_levels: u32,
+    /// Rays of distributed ambient light per hit [RTrace D].
+    #[arg(long, default_value_t = 16, value_name = "N",
+          value_parser = clap::value_parser!(u32).range(0..=4096))]
+    pub ambient_rays: u32,
     /// Lens aperture 0..1, a fraction of the field's size at the focal distance [RTrace P].
     #[arg(long, default_value_t = 0.0, value_name = "P")]
     pub aperture: f64,
@@ -162,6 +171,8 @@ impl CommonArgs {
             NormalMode::InsideOnly
         };
         t.texture_normals = self.texture_normals;
+        t.ambient_levels = self.ambient_levels;
+        t.ambient_rays = self.ambient_rays;
         t.textures = !self.no_textures;
         t.focal_distance = self.focal_distance;
         t.shadows = !self.no_shadows;

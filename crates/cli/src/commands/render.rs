@@ -3,7 +3,7 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use prismtext_render::build::{build_world, BuildOptions};
+use prismtext_render::build::{build_world, BackFaces, BuildOptions};
 use prismtext_render::picture::Encoding;
 use prismtext_render::text::{FontLibrary, SearchPaths};
 
@@ -33,6 +33,12 @@ pub struct Args {
     /// The view's two angles span the width and the height whatever their ratio, as in RTrace.
     #[arg(long)]
     pub height: Option<u32>,
+    /// Back faces of polygons and triangles [RTrace b]: 0 visible, 1 rays pass through faces
+    /// seen from behind, 2 faces turned away from the gaze are dropped (any --light-mode but
+    /// 0 forces 0, as in RTrace).
+    #[arg(long, default_value_t = 0, value_name = "MODE",
+          value_parser = clap::value_parser!(u8).range(0..=2))]
+    pub back_faces: u8,
     #[command(flatten)]
     pub common: CommonArgs,
 }
@@ -52,6 +58,11 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let mut fonts = FontLibrary::new(SearchPaths::for_scene(scene.base_dir.as_deref()));
     let opts = BuildOptions {
         srgb: args.srgb,
+        back_faces: match (args.back_faces, args.common.light_mode) {
+            (1, 0) => BackFaces::Cull,
+            (2, 0) => BackFaces::Discard,
+            _ => BackFaces::Keep,
+        },
         ..Default::default()
     };
     let (world, report) = match build_world(&scene, &mut fonts, &opts) {

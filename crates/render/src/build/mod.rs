@@ -29,6 +29,21 @@ pub struct BuildOptions {
     pub srgb: bool,
     /// Each bicubic patch becomes `2 n²` triangles.
     pub patch_subdivisions: usize,
+    /// Back faces of polygons and triangles (RTrace's `b`).
+    pub back_faces: BackFaces,
+}
+
+/// What happens to polygons and triangles seen from behind (RTrace's `b`; a polygon's front is
+/// the side of its first three vertices' normal, a triangle's that of its vertex normals).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum BackFaces {
+    /// `b0` (default): both sides are visible and lit.
+    #[default]
+    Keep,
+    /// `b1`: every ray (shadow rays included) passes through a face it sees from behind.
+    Cull,
+    /// `b2`: faces turned away from the gaze direction are dropped when the scene is read.
+    Discard,
 }
 
 impl Default for BuildOptions {
@@ -36,6 +51,7 @@ impl Default for BuildOptions {
         BuildOptions {
             srgb: false,
             patch_subdivisions: 16,
+            back_faces: BackFaces::Keep,
         }
     }
 }
@@ -166,7 +182,9 @@ pub fn build_world(
         .and_then(|p| p.parent())
         .unwrap_or(std::path::Path::new("."))
         .to_path_buf();
+    let gaze = v.look - v.eye;
     let mut ctx = objects::Context {
+        gaze,
         surfaces: &surfaces,
         materials: Vec::new(),
         material_ids: HashMap::new(),

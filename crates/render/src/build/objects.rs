@@ -9,7 +9,7 @@ use prismtext_scene as sff;
 use std::path::Path;
 use std::sync::Arc;
 
-use super::{push_material, BuildOptions, BuildReport, MaterialTable};
+use super::{push_material, BackFaces, BuildOptions, BuildReport, MaterialTable};
 use crate::accel::Bvh;
 use crate::error::{BuildWarning, BuildWarningKind, ObjectError};
 use crate::geometry::Affine;
@@ -23,6 +23,8 @@ use crate::texture::Texture;
 use crate::RenderError;
 
 pub(super) struct Context<'a> {
+    /// The view's gaze vector (look − eye), for back faces dropped at reading.
+    pub gaze: DVec3,
     pub surfaces: &'a [Surface],
     pub materials: Vec<Material>,
     pub material_ids: MaterialTable,
@@ -216,7 +218,7 @@ impl Context<'_> {
                 let m = self.material(o, o.surface, inh)?;
                 for idx in &ps.patches {
                     let b = idx.map(|i| point(ps.vertices[i as usize] * ps.scale + ps.origin));
-                    let patch = BicubicPatch::from_boundary(b);
+                    let patch = BicubicPatch::new(b);
                     for t in patch.tessellate(self.opts.patch_subdivisions, m) {
                         out.push(Box::new(t));
                     }
@@ -231,7 +233,12 @@ impl Context<'_> {
                         .map(|&i| point(ps.vertices[i as usize] * ps.scale + ps.origin))
                         .collect();
                     match Polygon::new(&verts, m) {
-                        Some(p) => out.push(Box::new(p)),
+                        Some(p) => match self.opts.back_faces {
+                            BackFaces::Keep => out.push(Box::new(p)),
+                            BackFaces::Cull => out.push(Box::new(p.culling_back_faces())),
+                            BackFaces::Discard if self.gaze.dot(p.normal()) >= 0.0 => {}
+                            BackFaces::Discard => out.push(Box::new(p)),
+                        },
                         None => degenerate += 1,
                     }
                 }
@@ -254,16 +261,38 @@ impl Context<'_> {
                 };
                 let mut degenerate = 0;
                 for t in &ts.triangles {
-                    let surface = if o.surface == 0 {
-                        t.surfaces.map_or(0, |s| s[0])
-                    } else {
-                        o.surface
+                    // Surface 0: one surface per vertex, interpolated at each hit (a node's
+                    // surface, when one is passed down, overrides them all).
+                    let per_vertex = match (o.surface, t.surfaces, inh.surface) {
+                        (0, Some(v), None) => Some(v),
+                        _ => None,
                     };
-                    let m = self.material(o, surface, inh)?;
+                    let m = self.material(o, per_vertex.map_or(o.surface, |v| v[0]), inh)?;
                     let p = t.vertices.map(|v| point(v * ts.scale + ts.origin));
                     let n = t.normals.map(normal_map);
-                    match Triangle::new(p, n, m) {
-                        Some(tri) => out.push(Box::new(tri)),
+                    let tri = match Triangle::new(p, n, m) {
+                        None => {
+                            degenerate += 1;
+                            continue;
+                        }
+                        Some(t) => match self.opts.back_faces {
+                            BackFaces::Keep => Some(t),
+                            BackFaces::Cull => Some(t.culling_back_faces()),
+                            BackFaces::Discard => (!t.faces_away(self.gaze)).then_some(t),
+                        },
+                    };
+                    match tri {
+                        Some(tri) => out.push(match per_vertex {
+                            Some(v) => {
+                                let ms = [
+                                    m,
+                                    self.material(o, v[1], inh)?,
+                                    self.material(o, v[2], inh)?,
+                                ];
+                                Box::new(tri.with_vertex_materials(ms))
+                            }
+                            None => Box::new(tri),
+                        }),
                         None => degenerate += 1,
                     }
                 }

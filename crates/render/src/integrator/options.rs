@@ -56,6 +56,11 @@ pub struct TraceOptions {
     pub texture_normals: bool,
     /// Whether the scene's textures are applied (off: RTrace's `t0`).
     pub textures: bool,
+    /// Shading levels below this use distributed ambient light instead of the constant term
+    /// (RTrace's `d`; 0 = never).
+    pub ambient_levels: u32,
+    /// Rays of distributed ambient light per hit (RTrace's `D`, default 16).
+    pub ambient_rays: u32,
     /// Focal distance: replaces the eye–look distance in every fall-off (RTrace's `F`).
     pub focal_distance: Option<f64>,
     /// Shadow rays toward point and spot lights look up a light buffer
@@ -79,6 +84,8 @@ impl Default for TraceOptions {
             normal_mode: NormalMode::FaceRay,
             texture_normals: false,
             textures: true,
+            ambient_levels: 0,
+            ambient_rays: 16,
             focal_distance: None,
             light_buffers: true,
             adaptive_area_lights: true,

@@ -246,6 +246,12 @@ pub trait Leaf: Shape {
     /// The leaf's material.
     fn material(&self) -> MaterialId;
 
+    /// One material per vertex, blended with the hit's barycentric weights (triangles whose
+    /// SFF surface is 0); `None` for one material.
+    fn vertex_materials(&self) -> Option<[MaterialId; 3]> {
+        None
+    }
+
     /// Whether the leaf is flat (a polygon or triangle): a ray leaving its surface cannot meet
     /// it again.
     fn is_flat(&self) -> bool {

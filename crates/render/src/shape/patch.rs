@@ -1,100 +1,82 @@
-//! Bicubic Bézier patch (SFF object 3), tessellated into triangles with the patch's exact
+//! RTrace's bicubic patch (SFF object 3), tessellated into triangles with the patch's exact
 //! normals at the vertices.
 //!
-//! An SFF patch lists only the 12 boundary control points, in order around the boundary
-//! starting at a corner (P00 P01 P02 P03 P13 P23 P33 P32 P31 P30 P20 P10). The four interior
-//! control points are those of the bicubic Coons patch of the four boundary curves, which is
-//! again a bicubic Bézier patch (Farin, "Curves and Surfaces for CAGD", §22.4).
+//! An SFF patch lists 12 points laid out as
+//!
+//! ```text
+//!  .   P0  P1   .
+//!  P2  P3  P4  P5
+//!  P6  P7  P8  P9
+//!  .   P10 P11  .
+//! ```
+//!
+//! The patch's corners are P3, P4, P7, P8; its four boundary curves are Catmull–Rom segments
+//! (P2 P3 P4 P5 from P3 to P4 for v = 0, P6 P7 P8 P9 for v = 1, P0 P3 P7 P10 for u = 0,
+//! P1 P4 P8 P11 for u = 1), and the surface is the Coons patch of those boundaries blended by
+//! `t²(3 − 2t)` (`../shared/spec/rtrace-semantics.md` §9.6).
 
 use glam::DVec3;
 
 use super::{MaterialId, Triangle};
 
-/// A bicubic Bézier patch by its 4×4 control net `ctrl[i][j]` (i along u, j along v).
+/// A Coons patch of four Catmull–Rom boundary segments.
 #[derive(Clone, Debug)]
 pub struct BicubicPatch {
-    ctrl: [[DVec3; 4]; 4],
+    /// The 12 points in SFF order.
+    p: [DVec3; 12],
 }
 
-fn bernstein(t: f64) -> [f64; 4] {
-    let s = 1.0 - t;
-    [s * s * s, 3.0 * s * s * t, 3.0 * s * t * t, t * t * t]
+/// A Catmull–Rom segment from `b` to `c` with neighbours `a`, `d`: its point and derivative.
+fn catmull_rom(a: DVec3, b: DVec3, c: DVec3, d: DVec3, t: f64) -> (DVec3, DVec3) {
+    let k1 = (c - a) * 0.5;
+    let k2 = (a * 2.0 - b * 5.0 + c * 4.0 - d) * 0.5;
+    let k3 = (-a + b * 3.0 - c * 3.0 + d) * 0.5;
+    (
+        b + k1 * t + k2 * (t * t) + k3 * (t * t * t),
+        k1 + k2 * (2.0 * t) + k3 * (3.0 * t * t),
+    )
 }
 
-fn bernstein_d(t: f64) -> [f64; 4] {
-    let s = 1.0 - t;
-    [
-        -3.0 * s * s,
-        3.0 * s * s - 6.0 * s * t,
-        6.0 * s * t - 3.0 * t * t,
-        3.0 * t * t,
-    ]
+/// The blend `β₁(t) = t²(3 − 2t)` and its derivative.
+fn blend(t: f64) -> (f64, f64) {
+    (t * t * (3.0 - 2.0 * t), 6.0 * t * (1.0 - t))
 }
 
 impl BicubicPatch {
-    /// From the full control net.
-    pub fn new(ctrl: [[DVec3; 4]; 4]) -> Self {
-        BicubicPatch { ctrl }
+    /// From the 12 points in SFF order (see the module docs).
+    pub fn new(p: [DVec3; 12]) -> Self {
+        BicubicPatch { p }
     }
 
-    /// From the 12 boundary control points in boundary order (see the module docs).
-    pub fn from_boundary(b: [DVec3; 12]) -> Self {
-        let mut c = [[DVec3::ZERO; 4]; 4];
-        c[0] = [b[0], b[1], b[2], b[3]];
-        c[1][3] = b[4];
-        c[2][3] = b[5];
-        c[3] = [b[9], b[8], b[7], b[6]];
-        c[2][0] = b[10];
-        c[1][0] = b[11];
-        // Interior points of the bilinearly blended Coons patch in Bézier form.
-        let p = |i: usize, j: usize| c[i][j];
-        let interior = |i: usize, j: usize| -> DVec3 {
-            let (fi, fj) = (i as f64 / 3.0, j as f64 / 3.0);
-            // Coons: ruled in u + ruled in v - bilinear, each evaluated on control points.
-            let ruled_u = p(0, j) * (1.0 - fi) + p(3, j) * fi;
-            let ruled_v = p(i, 0) * (1.0 - fj) + p(i, 3) * fj;
-            let bilinear = p(0, 0) * (1.0 - fi) * (1.0 - fj)
-                + p(3, 0) * fi * (1.0 - fj)
-                + p(0, 3) * (1.0 - fi) * fj
-                + p(3, 3) * fi * fj;
-            ruled_u + ruled_v - bilinear
-        };
-        let inner = [
-            (1, 1, interior(1, 1)),
-            (1, 2, interior(1, 2)),
-            (2, 1, interior(2, 1)),
-            (2, 2, interior(2, 2)),
-        ];
-        for (i, j, v) in inner {
-            c[i][j] = v;
-        }
-        BicubicPatch { ctrl: c }
+    /// The point and the two partial derivatives at (u, v) ∈ [0,1]².
+    fn eval(&self, u: f64, v: f64) -> (DVec3, DVec3, DVec3) {
+        let p = &self.p;
+        let (c0, c0u) = catmull_rom(p[2], p[3], p[4], p[5], u);
+        let (c2, c2u) = catmull_rom(p[6], p[7], p[8], p[9], u);
+        let (c1, c1v) = catmull_rom(p[0], p[3], p[7], p[10], v);
+        let (c3, c3v) = catmull_rom(p[1], p[4], p[8], p[11], v);
+        let (b1u, db1u) = blend(u);
+        let (b1v, db1v) = blend(v);
+        let (b0u, b0v) = (1.0 - b1u, 1.0 - b1v);
+        let e0 = c0 - p[3] * b0u - p[4] * b1u;
+        let e2 = c2 - p[7] * b0u - p[8] * b1u;
+        let point = e0 * b0v + e2 * b1v + c1 * b0u + c3 * b1u;
+        let e0u = c0u + (p[3] - p[4]) * db1u;
+        let e2u = c2u + (p[7] - p[8]) * db1u;
+        let du = e0u * b0v + e2u * b1v + (c3 - c1) * db1u;
+        let dv = (e2 - e0) * db1v + c1v * b0u + c3v * b1u;
+        (point, du, dv)
     }
 
     /// The point at (u, v) ∈ [0,1]².
     pub fn point(&self, u: f64, v: f64) -> DVec3 {
-        let (bu, bv) = (bernstein(u), bernstein(v));
-        let mut p = DVec3::ZERO;
-        for (row, wu) in self.ctrl.iter().zip(bu) {
-            for (c, wv) in row.iter().zip(bv) {
-                p += *c * (wu * wv);
-            }
-        }
-        p
+        self.eval(u, v).0
     }
 
-    /// The unit normal ∂P/∂u × ∂P/∂v at (u, v) (zero where the patch degenerates).
+    /// The unit normal ∂S/∂u × ∂S/∂v at (u, v) (zero where the patch degenerates).
     pub fn normal(&self, u: f64, v: f64) -> DVec3 {
-        let (bu, bv, du, dv) = (bernstein(u), bernstein(v), bernstein_d(u), bernstein_d(v));
-        let mut pu = DVec3::ZERO;
-        let mut pv = DVec3::ZERO;
-        for (i, row) in self.ctrl.iter().enumerate() {
-            for (j, c) in row.iter().enumerate() {
-                pu += *c * (du[i] * bv[j]);
-                pv += *c * (bu[i] * dv[j]);
-            }
-        }
-        pu.cross(pv).normalize_or_zero()
+        let (_, du, dv) = self.eval(u, v);
+        du.cross(dv).normalize_or_zero()
     }
 
     /// Splits the patch into `2 n²` triangles with exact vertex normals.
@@ -124,30 +106,52 @@ impl BicubicPatch {
 mod tests {
     use super::*;
 
+    /// The spec's check (§9.6): 12 evenly spaced points around the unit square give exactly
+    /// the unit square, with P3 P4 P7 P8 its corners.
     #[test]
-    fn coons_interior_reproduces_a_bilinear_patch() {
-        // A planar bilinear patch is reproduced exactly: its Bézier net is the uniform grid.
-        let net = |i: usize, j: usize| DVec3::new(i as f64, j as f64, 0.3 * i as f64);
-        let b = [
-            net(0, 0),
-            net(0, 1),
-            net(0, 2),
-            net(0, 3),
-            net(1, 3),
-            net(2, 3),
-            net(3, 3),
-            net(3, 2),
-            net(3, 1),
-            net(3, 0),
-            net(2, 0),
-            net(1, 0),
-        ];
-        let p = BicubicPatch::from_boundary(b);
-        for i in 1..3 {
-            for j in 1..3 {
-                assert!((p.ctrl[i][j] - net(i, j)).length() < 1e-12);
+    fn twelve_points_around_the_unit_square_give_the_square() {
+        let q = |x: f64, y: f64| DVec3::new(x, y, 0.0);
+        let p = BicubicPatch::new([
+            q(0.0, -1.0),
+            q(1.0, -1.0),
+            q(-1.0, 0.0),
+            q(0.0, 0.0),
+            q(1.0, 0.0),
+            q(2.0, 0.0),
+            q(-1.0, 1.0),
+            q(0.0, 1.0),
+            q(1.0, 1.0),
+            q(2.0, 1.0),
+            q(0.0, 2.0),
+            q(1.0, 2.0),
+        ]);
+        let mut checked = 0;
+        for i in 0..=8 {
+            for j in 0..=8 {
+                let (u, v) = (i as f64 / 8.0, j as f64 / 8.0);
+                assert!((p.point(u, v) - q(u, v)).length() < 1e-12, "({u}, {v})");
+                assert!((p.normal(u, v) - DVec3::Z).length() < 1e-12);
+                checked += 1;
             }
         }
-        assert!((p.point(0.5, 0.5) - DVec3::new(1.5, 1.5, 0.45)).length() < 1e-12);
+        assert_eq!(checked, 81);
+    }
+
+    /// The derivatives agree with central differences of the point (a bent patch).
+    #[test]
+    fn derivatives_match_differences() {
+        let pts: [DVec3; 12] = std::array::from_fn(|k| {
+            let k = k as f64;
+            DVec3::new(k.sin() * 2.0 + k, (k * 0.7).cos() * 3.0, (k * 1.3).sin())
+        });
+        let p = BicubicPatch::new(pts);
+        let h = 1e-6;
+        for (u, v) in [(0.2, 0.3), (0.5, 0.5), (0.9, 0.1)] {
+            let (_, du, dv) = p.eval(u, v);
+            let nu = (p.point(u + h, v) - p.point(u - h, v)) / (2.0 * h);
+            let nv = (p.point(u, v + h) - p.point(u, v - h)) / (2.0 * h);
+            assert!((du - nu).length() < 1e-6 * (1.0 + du.length()));
+            assert!((dv - nv).length() < 1e-6 * (1.0 + dv.length()));
+        }
     }
 }

@@ -6,8 +6,8 @@ use super::{Hit, Leaf, LocalHit, LocalSurface, MaterialId, Shape};
 use crate::geometry::{robust, Aabb, Ray};
 
 /// A planar polygon with any number of vertices (even-odd inside rule, so self-intersecting
-/// outlines behave like RTrace's). One side is "outside": the side of the Newell normal of the
-/// vertex order.
+/// outlines behave like RTrace's). One side is "outside": the side of `(v1 − v0) × (v2 − v0)`,
+/// as in RTrace (the plane itself is Newell's, robust for nearly collinear first vertices).
 #[derive(Clone, Debug)]
 pub struct Polygon {
     /// Unit plane normal (Newell).
@@ -25,6 +25,8 @@ pub struct Polygon {
     /// Largest coordinate magnitude (scales the error bound).
     size: f64,
     material: MaterialId,
+    /// Rays that see the polygon from behind its normal miss it (RTrace's back-face culling).
+    cull_back: bool,
 }
 
 /// A directed edge of a convex outline in the projection: `a` and `b - a`.
@@ -89,7 +91,10 @@ impl Polygon {
         if len.is_nan() || len <= 1e-20 * extent * extent {
             return None;
         }
-        let normal = n / len;
+        // The raw normal's side is RTrace's: that of its first three vertices (which the
+        // Strauss model's incidence factor reads), for concave outlines too.
+        let first = (verts[1] - verts[0]).cross(verts[2] - verts[0]);
+        let normal = if first.dot(n) < 0.0 { -n / len } else { n / len };
         let dominant = normal.abs().max_position();
         let axes = match dominant {
             0 => (1, 2),
@@ -109,7 +114,19 @@ impl Polygon {
             bounds: bounds.padded(extent * 1e-9),
             size,
             material,
+            cull_back: false,
         })
+    }
+
+    /// The unit normal (the side of its first three vertices).
+    pub fn normal(&self) -> DVec3 {
+        self.normal
+    }
+
+    /// The polygon with back-face culling: rays seeing it from behind its normal miss it.
+    pub fn culling_back_faces(mut self) -> Self {
+        self.cull_back = true;
+        self
     }
 
     /// Even-odd point-in-polygon in the projection; a crossing counts at an edge's lower end
@@ -161,6 +178,9 @@ impl Shape for Polygon {
     }
 
     fn intersect<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit<'a>> {
+        if self.cull_back && ray.dir.dot(self.normal) >= 0.0 {
+            return None;
+        }
         self.hit_t(ray, t_min, t_max)
             .map(|t| Hit::new(t, self.normal.dot(ray.dir) < 0.0, self, LocalHit::default()))
     }

@@ -15,6 +15,11 @@ pub struct Triangle {
     /// Unit geometric normal, (p1 - p0) × (p2 - p0).
     ng: DVec3,
     material: MaterialId,
+    /// One material per vertex (SFF surface 0: the surfaces are interpolated at each hit).
+    vertex_materials: Option<[MaterialId; 3]>,
+    /// Rays that see all three vertex normals from behind miss it (RTrace's back-face
+    /// culling).
+    cull_back: bool,
 }
 
 impl Triangle {
@@ -43,7 +48,33 @@ impl Triangle {
                 ng
             }
         });
-        Some(Triangle { p, n, ng, material })
+        Some(Triangle {
+            p,
+            n,
+            ng,
+            material,
+            vertex_materials: None,
+            cull_back: false,
+        })
+    }
+
+    /// The triangle with one material per vertex, blended at each hit (the first is also its
+    /// [`Leaf::material`]).
+    pub fn with_vertex_materials(mut self, m: [MaterialId; 3]) -> Self {
+        self.material = m[0];
+        self.vertex_materials = Some(m);
+        self
+    }
+
+    /// Whether all three vertex normals face away from `dir` (RTrace's back-face test).
+    pub fn faces_away(&self, dir: DVec3) -> bool {
+        self.n.iter().all(|n| dir.dot(*n) >= 0.0)
+    }
+
+    /// The triangle with back-face culling.
+    pub fn culling_back_faces(mut self) -> Self {
+        self.cull_back = true;
+        self
     }
 
     /// Möller–Trumbore in f64, edges inclusive.
@@ -78,6 +109,9 @@ impl Shape for Triangle {
     }
 
     fn intersect<'a>(&'a self, ray: &Ray, t_min: f64, t_max: f64) -> Option<Hit<'a>> {
+        if self.cull_back && self.faces_away(ray.dir) {
+            return None;
+        }
         self.hit_tuv(ray, t_min, t_max).map(|(t, u, v)| {
             Hit::new(
                 t,
@@ -128,6 +162,10 @@ impl Leaf for Triangle {
 
     fn material(&self) -> MaterialId {
         self.material
+    }
+
+    fn vertex_materials(&self) -> Option<[MaterialId; 3]> {
+        self.vertex_materials
     }
 
     fn is_flat(&self) -> bool {
