@@ -5,6 +5,10 @@
 //! Frames: textures work in **world space** (the hit point before any object transform), each
 //! texture first mapping the working point through the inverse of its own matrix; the working
 //! point, its matrices and its displacements carry over along the list (spec §8.1).
+//!
+//! Files: `random` (the random stream), `tables` (hash, value and sine tables), `noise` (the
+//! noise functions), `color_map`, `image_map`, `matrix` (the inverse texture matrix), `kinds`
+//! (the 20 kinds as prepared), `evaluate` (what each does at a hit).
 
 use std::path::Path;
 
@@ -13,23 +17,48 @@ use prismtext_scene as sff;
 
 use crate::material::Surface;
 
+mod color_map;
 mod error;
+mod evaluate;
+mod image_map;
+mod kinds;
+mod matrix;
+mod noise;
+mod random;
+mod tables;
+
+#[cfg(test)]
+mod tests;
 
 pub use error::TextureError;
 
-/// One texture of an object, ready to evaluate.
+use evaluate::Hit;
+use kinds::Kind;
+use matrix::TextureMatrix;
+use noise::{Noise, Waves};
+use random::RtraceRandom;
+
+/// One texture of an object, ready to evaluate: its kind with the constants RTrace derives when
+/// reading, and the inverse of its matrix.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Texture {
-    kind: sff::TextureKind,
+    kind: Kind,
+    /// The inverse of the written matrix (RTrace maps points through it); `None`: no matrix.
+    inverse: Option<TextureMatrix>,
 }
 
 impl Texture {
-    /// Prepares a scene texture: inverts its matrix, reads its colour map and image files
-    /// (image names relative to `scene_dir`).
+    /// Prepares a scene texture: inverts its matrix, checks its colour map and reads its image
+    /// file (image names relative to `scene_dir`, then to the working directory).
     pub fn prepare(t: &sff::Texture, scene_dir: &Path) -> Result<Self, TextureError> {
-        let _ = scene_dir;
+        let inverse = t
+            .transform
+            .as_ref()
+            .map(|m| TextureMatrix::from_written(&m.rows))
+            .transpose()?;
         Ok(Texture {
-            kind: t.kind.clone(),
+            kind: Kind::prepare(&t.kind, scene_dir)?,
+            inverse,
         })
     }
 
@@ -38,14 +67,14 @@ impl Texture {
     pub fn modifies_normal(&self) -> bool {
         matches!(
             self.kind,
-            sff::TextureKind::Bump { .. }
-                | sff::TextureKind::FbmBump { .. }
-                | sff::TextureKind::Round { .. }
-                | sff::TextureKind::Ripples { .. }
-                | sff::TextureKind::Waves { .. }
-                | sff::TextureKind::Dents { .. }
-                | sff::TextureKind::Wrinkles { .. }
-                | sff::TextureKind::Bump3 { .. }
+            Kind::Bump { .. }
+                | Kind::FbmBump { .. }
+                | Kind::Round { .. }
+                | Kind::Ripples { .. }
+                | Kind::Waves { .. }
+                | Kind::Dents { .. }
+                | Kind::Wrinkles { .. }
+                | Kind::Bump3 { .. }
         )
     }
 }
@@ -53,14 +82,27 @@ impl Texture {
 /// The tables every texture shares: RTrace's hash permutation, value table, sine table and wave
 /// sources, built once per world from RTrace's random stream.
 #[derive(Clone, Debug)]
-pub struct TextureTables {}
+pub struct TextureTables {
+    noise: Noise,
+    waves: Waves,
+}
 
 impl TextureTables {
     /// The tables RTrace builds for a scene, after `draws_before_seed` draws of its generator
     /// made while reading (CSG nodes whose two children are both CSG nodes; usually 0).
+    ///
+    /// Draws before seeding come from an unseeded generator, which yields zeros, so they fill
+    /// RTrace's shuffle table with zeros: every count from 1 on gives the same tables, which
+    /// differ from those of 0.
     pub fn rtrace(draws_before_seed: u32) -> Self {
-        let _ = draws_before_seed;
-        TextureTables {}
+        let mut random = RtraceRandom::unseeded();
+        for _ in 0..draws_before_seed.min(1) {
+            random.next_f64();
+        }
+        random.seed(1);
+        let noise = Noise::new(&mut random);
+        let waves = noise.waves(&mut random);
+        TextureTables { noise, waves }
     }
 }
 
@@ -75,9 +117,17 @@ pub struct TexturePoint {
     pub n: DVec3,
 }
 
+impl TexturePoint {
+    /// The state at a hit before any texture: `q = P`.
+    pub fn at(p: DVec3, n: DVec3) -> Self {
+        TexturePoint { q: p, p, n }
+    }
+}
+
 /// Applies `textures` in order at a hit: changes the working copy `surface` of the hit's
 /// surface, the normal and the points of `at`. `surfaces` is the scene's surface list (checker
-/// and blotch name a second surface by its 1-based number).
+/// and blotch name a second surface by its 1-based number; a number beyond the list leaves the
+/// surface as it is). The working point `at.q` should start at `at.p` ([`TexturePoint::at`]).
 pub fn apply(
     textures: &[Texture],
     tables: &TextureTables,
@@ -85,5 +135,18 @@ pub fn apply(
     at: &mut TexturePoint,
     surface: &mut Surface,
 ) {
-    let _ = (textures, tables, surfaces, at, surface);
+    for t in textures {
+        if let Some(m) = &t.inverse {
+            at.q = m.apply(at.q);
+        }
+        t.kind.apply(Hit {
+            noise: &tables.noise,
+            waves: &tables.waves,
+            surfaces,
+            q: &mut at.q,
+            p: &mut at.p,
+            n: &mut at.n,
+            surface,
+        });
+    }
 }
