@@ -364,6 +364,7 @@ mod tests {
         assert!((l.intensity(DVec3::Y) - 1.0).abs() < 1e-9);
         let to = DVec3::new(0.6, 0.8, 0.0);
         assert!((l.intensity(to) - ((0.8 - 0.5) / 0.5f64).sqrt()).abs() < 1e-12);
-        assert_eq!(l.intensity(DVec3::new(0.8, 0.6, 0.0)), 0.0);
+        // k = 0.436 < cos a: outside the cone.
+        assert_eq!(l.intensity(DVec3::new(0.9, 0.436, 0.0).normalize()), 0.0);
     }
 }

@@ -30,17 +30,17 @@ fn world() -> World {
     .expect("floor");
     let ball = Sphere::new(DVec3::new(0.0, 2.0, 0.0), 0.5, MaterialId(0));
     let shapes: Vec<Box<dyn Shape>> = vec![Box::new(floor), Box::new(ball)];
-    let matte = Material {
-        surface: Surface::Phong {
-            color: Rgb::splat(0.8),
-            diffuse: Rgb::splat(0.9),
-            specular: Rgb::ZERO,
-            phong: 1.0,
-            metal: 0.0,
-            transmission: Rgb::ZERO,
-        },
-        ior: 1.0,
-    };
+    let matte = Material::plain(
+        Surface::type1(
+            Rgb::splat(0.8),
+            Rgb::splat(0.9),
+            Rgb::ZERO,
+            3.0,
+            0.0,
+            Rgb::ZERO,
+        ),
+        1.0,
+    );
     World {
         camera: Camera::new(
             DVec3::new(0.0, 10.0, 10.0),
@@ -73,10 +73,10 @@ fn world() -> World {
 fn floor_colour(world: &World, adaptive: bool, radius: f64, k: u64) -> (Rgb, u64) {
     let opts = TraceOptions {
         adaptive_area_lights: adaptive,
-        max_depth: 1,
+        shading_levels: 1,
         ..Default::default()
     };
-    let integrator = Integrator::new(world, opts);
+    let integrator = Integrator::new(world, opts, 1.0);
     let mut st = TraceState::new(world);
     let a = k as f64 * 2.399_963; // golden angle: directions all round
     let ray = Ray::new(

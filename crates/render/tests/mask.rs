@@ -13,12 +13,12 @@ use kurbo::{ParamCurve, Point};
 use prismtext_ppf::{FillRule, Font, Glyph, Segment};
 use prismtext_prism::{Placement, PreparedFigure, PrismInstance};
 use prismtext_render::accel::Bvh;
+use prismtext_render::integrator::{Integrator, TraceOptions, TraceState};
 use prismtext_render::light::Falloff;
-use prismtext_render::texture::TextureTables;
 use prismtext_render::material::{Material, Rgb, Surface};
-use prismtext_render::sampler::AaOptions;
 use prismtext_render::shape::{GlyphPrism, MaterialId, Shape};
-use prismtext_render::{render, Camera, RenderOptions, World};
+use prismtext_render::texture::TextureTables;
+use prismtext_render::{Camera, World};
 
 /// A flattened outline: polylines and the flattening error bound, em.
 struct Oracle {
@@ -129,10 +129,7 @@ fn check_glyph(g: &Glyph, rule: FillRule, size: u32) -> (usize, usize) {
         background: Rgb::ZERO,
         ambient: Rgb::ONE,
         lights: Vec::new(),
-        materials: vec![Material {
-            surface: Surface::matte(Rgb::ONE),
-            ior: 1.0,
-        }],
+        materials: vec![Material::plain(Surface::matte(Rgb::ONE), 1.0)],
         root: Bvh::new(vec![
             Box::new(GlyphPrism::new(inst, MaterialId(0))) as Box<dyn Shape>
         ]),
@@ -140,12 +137,10 @@ fn check_glyph(g: &Glyph, rule: FillRule, size: u32) -> (usize, usize) {
         surfaces: Vec::new(),
         texture_tables: TextureTables::rtrace(0),
     };
-    let mut opts = RenderOptions::new(size, size);
-    opts.aa = AaOptions {
-        level: 0,
-        threshold: 0.05,
-    };
-    let (pic, _) = render(&world, &opts, &|_, _| ()).expect("render");
+    // One ray through each pixel's centre, shaded by the integrator (the sampler's corner
+    // rays would blur the mask).
+    let integrator = Integrator::new(&world, TraceOptions::default(), 1.0);
+    let mut st = TraceState::new(&world);
     let oracle = Oracle::new(g, rule);
     // A ray through a cap point outside the figure can still reach a side wall if the point is
     // within (lateral slope × depth) of the outline; plus flattening and rounding.
@@ -169,7 +164,7 @@ fn check_glyph(g: &Glyph, rule: FillRule, size: u32) -> (usize, usize) {
                 "contains_2d disagrees with the oracle at {q:?} ({})",
                 g.name
             );
-            let drawn = pic.get(x, y) != [0, 0, 0];
+            let drawn = integrator.trace_primary(&ray, 0, &mut st) != Rgb::ZERO;
             assert_eq!(
                 drawn, expected,
                 "pixel ({x}, {y}) of '{}': rendered {drawn}, exact {expected}",

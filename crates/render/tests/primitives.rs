@@ -1,4 +1,4 @@
-//! Every SFF primitive, built from scene text and traced through the image centre: the centre
+//! Every SFF primitive (the patch in RTrace's layout: corners P3 P4 P7 P8), built from scene text and traced through the image centre: the centre
 //! ray must hit it (and the picture there must not be the background), with and without a
 //! transform record.
 
@@ -53,8 +53,8 @@ fn every_primitive_is_hit_through_the_centre() {
         (
             "patch",
             "3 1 1 0 0 0 1 1 1 -\n1 2 3 4 5 6 7 8 9 10 11 12\n\n\
-             -1 -1 0\n-0.33 -1 0.2\n0.33 -1 0.2\n1 -1 0\n1 -0.33 0.2\n1 0.33 0.2\n\
-             1 1 0\n0.33 1 0.2\n-0.33 1 0.2\n-1 1 0\n-1 0.33 0.2\n-1 -0.33 0.2\n",
+             -1 -3 0\n1 -3 0\n-3 -1 0\n-1 -1 0\n1 -1 0.2\n3 -1 0\n\
+             -3 1 0\n-1 1 0.2\n1 1 0\n3 1 0\n-1 3 0\n1 3 0\n",
         ),
         ("text", &text),
     ];
