@@ -1,0 +1,265 @@
+#!/usr/bin/env python3
+"""Pixel comparison for tests/rtrace/compare.sh (Python 3 standard library only).
+
+Subcommands:
+  header                          print the table's header
+  diff NAME MODE RT.ppm PT.ppm    compare two binary P6 PPMs, print the entry's row(s)
+       [--dev "x0,y0,x1,y1 ..."]  documented deviations: rectangles excluded from the goal,
+                                  in pixels of a 320x240 picture (scaled to the real size),
+                                  x0,y0 inclusive, x1,y1 exclusive
+       [--keep DIR] [--png]       write NAME.rtrace.ppm, NAME.prismtext.ppm, NAME.diff.ppm
+                                  (and .png copies with --png) into DIR
+  error NAME MODE MESSAGE         print an ERROR row
+  png IN.ppm OUT.png              convert a PPM to PNG (to look at a picture)
+
+Modes: `exact` compares pixels; `block4` compares the means of 4x4-pixel blocks (each pixel
+counts with its block's difference), for scenes whose random samples legitimately differ.
+A difference is the largest channel difference, in 1/255 units. Goal: at least 99.5% of the
+pixels within 2/255 and none beyond 8/255.
+
+Exit status of `diff`: 0 when the comparison ran (whatever the result), 2 when it could not
+(unreadable picture, different sizes); 1 on bad usage.
+"""
+
+import os
+import struct
+import sys
+import zlib
+
+GOAL_WITHIN2 = 99.5  # percent of pixels within 2/255
+REF_W, REF_H = 320, 240  # deviation rectangles are written for this size
+
+COLUMNS = "{:<22} {:<7} {:>7} {:>9} {:>9} {:>5}  {}"
+
+
+def read_ppm(path):
+    """(width, height, bytes) of a binary P6 PPM with maxval 255 (comments allowed)."""
+    with open(path, "rb") as f:
+        data = f.read()
+    fields = []
+    pos = 0
+    while len(fields) < 4:
+        while pos < len(data) and data[pos : pos + 1].isspace():
+            pos += 1
+        if pos < len(data) and data[pos : pos + 1] == b"#":
+            while pos < len(data) and data[pos : pos + 1] not in (b"\n", b"\r"):
+                pos += 1
+            continue
+        start = pos
+        while pos < len(data) and not data[pos : pos + 1].isspace():
+            pos += 1
+        if start == pos:
+            raise ValueError(f"{path}: truncated PPM header")
+        fields.append(data[start:pos])
+    pos += 1  # the single white space after maxval
+    if fields[0] != b"P6":
+        raise ValueError(f"{path}: not a binary PPM (P6), starts with {fields[0][:8]!r}")
+    w, h, maxval = int(fields[1]), int(fields[2]), int(fields[3])
+    if maxval != 255:
+        raise ValueError(f"{path}: maxval {maxval}, expected 255")
+    pixels = data[pos : pos + 3 * w * h]
+    if len(pixels) != 3 * w * h:
+        raise ValueError(f"{path}: {len(pixels)} pixel bytes, expected {3 * w * h}")
+    return w, h, pixels
+
+
+def write_ppm(path, w, h, pixels):
+    with open(path, "wb") as f:
+        f.write(b"P6\n%d %d\n255\n" % (w, h))
+        f.write(bytes(pixels))
+
+
+def write_png(path, w, h, pixels):
+    """A minimal RGB8 PNG (no filtering), enough to look at a picture."""
+    raw = bytearray()
+    row = 3 * w
+    for y in range(h):
+        raw.append(0)
+        raw += pixels[y * row : (y + 1) * row]
+
+    def chunk(kind, body):
+        c = struct.pack(">I", len(body)) + kind + body
+        return c + struct.pack(">I", zlib.crc32(kind + body) & 0xFFFFFFFF)
+
+    png = b"\x89PNG\r\n\x1a\n"
+    png += chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+    png += chunk(b"IDAT", zlib.compress(bytes(raw), 6))
+    png += chunk(b"IEND", b"")
+    with open(path, "wb") as f:
+        f.write(png)
+
+
+def parse_rects(text, w, h):
+    """Deviation rectangles, scaled from the 320x240 reference size to w x h."""
+    rects = []
+    for item in text.split():
+        parts = item.split(",")
+        if len(parts) != 4:
+            raise ValueError(f"bad deviation rectangle {item!r} (want x0,y0,x1,y1)")
+        x0, y0, x1, y1 = (float(p) for p in parts)
+        sx, sy = w / REF_W, h / REF_H
+        rects.append(
+            (
+                max(0, int(x0 * sx)),
+                max(0, int(y0 * sy)),
+                min(w, int(round(x1 * sx))),
+                min(h, int(round(y1 * sy))),
+            )
+        )
+    return rects
+
+
+def pixel_diffs(w, h, a, b):
+    """Largest channel difference of every pixel."""
+    return [
+        max(abs(a[i] - b[i]), abs(a[i + 1] - b[i + 1]), abs(a[i + 2] - b[i + 2]))
+        for i in range(0, 3 * w * h, 3)
+    ]
+
+
+def block_diffs(w, h, a, b, n=4):
+    """Every pixel gets the largest channel difference of its n x n block's means."""
+    out = [0.0] * (w * h)
+    for by in range(0, h, n):
+        for bx in range(0, w, n):
+            sa = [0, 0, 0]
+            sb = [0, 0, 0]
+            idx = []
+            for y in range(by, min(by + n, h)):
+                for x in range(bx, min(bx + n, w)):
+                    p = y * w + x
+                    idx.append(p)
+                    i = 3 * p
+                    sa[0] += a[i]
+                    sa[1] += a[i + 1]
+                    sa[2] += a[i + 2]
+                    sb[0] += b[i]
+                    sb[1] += b[i + 1]
+                    sb[2] += b[i + 2]
+            k = len(idx)
+            d = max(abs(sa[c] - sb[c]) for c in range(3)) / k
+            for p in idx:
+                out[p] = d
+    return out
+
+
+def fmt_pct(count, total):
+    if total == 0:
+        return "-"
+    return f"{100.0 * count / total:.3f}"
+
+
+def row(name, mode, diffs, members, goal):
+    total = len(members)
+    over2 = sum(1 for p in members if diffs[p] > 2)
+    over8 = sum(1 for p in members if diffs[p] > 8)
+    worst = max((diffs[p] for p in members), default=0)
+    worst_s = f"{worst:.0f}" if float(worst).is_integer() else f"{worst:.1f}"
+    if goal:
+        ok = total > 0 and 100.0 * (total - over2) / total >= GOAL_WITHIN2 and over8 == 0
+        verdict = "PASS" if ok else "FAIL"
+    else:
+        verdict = "(documented deviations, not in the goal)"
+    print(COLUMNS.format(name, mode, total, fmt_pct(over2, total), fmt_pct(over8, total),
+                         worst_s, verdict))
+
+
+def cmd_diff(args):
+    dev = ""
+    keep = None
+    png = False
+    pos = []
+    i = 0
+    while i < len(args):
+        if args[i] == "--dev":
+            dev = args[i + 1]
+            i += 2
+        elif args[i] == "--keep":
+            keep = args[i + 1]
+            i += 2
+        elif args[i] == "--png":
+            png = True
+            i += 1
+        else:
+            pos.append(args[i])
+            i += 1
+    if len(pos) != 4:
+        print("usage: compare.py diff NAME MODE RT.ppm PT.ppm [--dev R] [--keep DIR] [--png]",
+              file=sys.stderr)
+        return 1
+    name, mode, rt_path, pt_path = pos
+    try:
+        w, h, a = read_ppm(rt_path)
+        w2, h2, b = read_ppm(pt_path)
+        if (w, h) != (w2, h2):
+            raise ValueError(f"sizes differ: RTrace {w}x{h}, prismtext {w2}x{h2}")
+        rects = parse_rects(dev, w, h)
+        if mode not in ("exact", "block4"):
+            raise ValueError(f"unknown mode {mode!r}")
+    except (OSError, ValueError) as e:
+        print_error(name, mode, str(e))
+        return 2
+    diffs = pixel_diffs(w, h, a, b) if mode == "exact" else block_diffs(w, h, a, b)
+    excluded = bytearray(w * h)
+    for x0, y0, x1, y1 in rects:
+        for y in range(y0, y1):
+            for x in range(x0, x1):
+                excluded[y * w + x] = 1
+    inside = [p for p in range(w * h) if not excluded[p]]
+    row(name, mode, diffs, inside, True)
+    if rects:
+        row("  " + name + " dev", mode, diffs, [p for p in range(w * h) if excluded[p]], False)
+    if keep:
+        os.makedirs(keep, exist_ok=True)
+        img = bytearray(3 * w * h)
+        for p in range(w * h):
+            v = min(255, int(diffs[p] * 8))
+            if excluded[p]:
+                img[3 * p : 3 * p + 3] = bytes((v // 2, v // 2, min(255, v + 60)))
+            elif diffs[p] > 8:
+                img[3 * p : 3 * p + 3] = bytes((255, v // 4, v // 4))
+            else:
+                img[3 * p : 3 * p + 3] = bytes((v, v, v))
+        pictures = (("rtrace", a), ("prismtext", b), ("diff", img))
+        for label, pix in pictures:
+            write_ppm(os.path.join(keep, f"{name}.{label}.ppm"), w, h, pix)
+            if png:
+                write_png(os.path.join(keep, f"{name}.{label}.png"), w, h, pix)
+    return 0
+
+
+def print_error(name, mode, message):
+    msg = " ".join(message.split())
+    if len(msg) > 300:
+        msg = msg[:297] + "..."
+    print(COLUMNS.format(name, mode, "-", "-", "-", "-", "ERROR: " + msg))
+
+
+def main(argv):
+    if not argv:
+        print(__doc__, file=sys.stderr)
+        return 1
+    cmd, args = argv[0], argv[1:]
+    if cmd == "header":
+        print(COLUMNS.format("scene", "mode", "pixels", ">2/255 %", ">8/255 %", "max", "goal"))
+        print(COLUMNS.format("-" * 22, "-" * 7, "-" * 7, "-" * 9, "-" * 9, "-" * 5, "-" * 4))
+        return 0
+    if cmd == "diff":
+        return cmd_diff(args)
+    if cmd == "error" and len(args) == 3:
+        print_error(*args)
+        return 0
+    if cmd == "png" and len(args) == 2:
+        try:
+            w, h, pix = read_ppm(args[0])
+        except (OSError, ValueError) as e:
+            print(f"error: {e}", file=sys.stderr)
+            return 2
+        write_png(args[1], w, h, pix)
+        return 0
+    print(__doc__, file=sys.stderr)
+    return 1
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
