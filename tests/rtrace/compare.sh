@@ -44,9 +44,7 @@ while [ $# -gt 0 ]; do
         *) echo "compare.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     esac
 done
-case $SIZE in
-    *[!0-9x]*|x*|*x|*x*x*|[!0-9]*) echo "compare.sh: bad --size '$SIZE' (want WxH)" >&2; exit 2 ;;
-esac
+[[ $SIZE =~ ^[0-9]+x[0-9]+$ ]] || { echo "compare.sh: bad --size '$SIZE' (want WxH)" >&2; exit 2; }
 W=${SIZE%x*}
 H=${SIZE#*x}
 [ -n "$KEEP" ] && { mkdir -p "$KEEP" && KEEP=$(cd "$KEEP" && pwd) || exit 2; }
@@ -246,7 +244,7 @@ for i in "${!NAMES[@]}"; do
     problem=
     if [ $rt_rc -ne 0 ] || [ ! -s "$dir/rt.ppm" ]; then
         [ $rt_rc = 124 ] && problem="RTrace: timed out after ${TIMEOUT}s" ||
-            problem="RTrace (exit $rt_rc, options: O1 V0 $opts): $(brief "$dir/rt.log")"
+            problem="RTrace (exit $rt_rc, options: w$W h$H O1 V0${opts:+ $opts}): $(brief "$dir/rt.log")"
     fi
     if [ -n "$PT_PROBLEM" ]; then
         problem="${problem:+$problem; }prismtext: $PT_PROBLEM"
