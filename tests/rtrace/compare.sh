@@ -5,6 +5,7 @@
 #   --size WxH    picture size (default 320x240)
 #   --only NAME   run one corpus entry
 #   --list        list the corpus and exit
+#   --corpus FILE another corpus file (default tests/rtrace/corpus.txt)
 #   --keep DIR    write both pictures, a difference image (PPM) and both logs per entry into DIR
 #   --png         with --keep: also write PNG copies of the three pictures
 #   --require     fail (exit 1) when the comparison cannot run or an entry fails to render
@@ -38,9 +39,10 @@ while [ $# -gt 0 ]; do
         --keep) KEEP=${2:?--keep needs a folder}; shift 2 ;;
         --png) PNG=--png; shift ;;
         --list) LIST=1; shift ;;
+        --corpus) CORPUS=${2:?--corpus needs a file}; shift 2 ;;
         --require) REQUIRE=1; shift ;;
         --strict) STRICT=1; shift ;;
-        -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,21p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "compare.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     esac
 done
