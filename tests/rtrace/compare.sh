@@ -149,7 +149,7 @@ if [ ! -x "$RT_BIN" ] || [ -n "$(find "$RT_SRC" -type f -newer "$RT_BIN" -print 
     echo "building RTrace in ${RT_DIR#"$ROOT"/} ..."
     rm -rf "$RT_DIR" && mkdir -p "$RT_DIR" && cp -R "$RT_SRC"/. "$RT_DIR"/ && chmod -R u+w "$RT_DIR" ||
         skip "could not copy $RT_SRC to $RT_DIR"
-    if ! (cd "$RT_DIR" && make -f Makefile.ALL "${MAKE_CC[@]}" CFLAGS="-O2 -std=gnu89 -w -fcommon" \
+    if ! (cd "$RT_DIR" && make -f Makefile.ALL ${MAKE_CC[@]+"${MAKE_CC[@]}"} CFLAGS="-O2 -std=gnu89 -w -fcommon" \
             CFLAGS2="-O -std=gnu89 -w -fcommon" LDFLAGS="") >"$ROOT/target/rtrace/build.log" 2>&1 ||
         [ ! -x "$RT_BIN" ]; then
         tail -5 "$ROOT/target/rtrace/build.log"
@@ -234,7 +234,7 @@ for i in "${!NAMES[@]}"; do
     pt_rc=0
     if [ -z "$PT_PROBLEM" ]; then
         (cd "$dir" && exec timeout "$TIMEOUT" "$PT_BIN" render "$base" --width "$W" --height "$H" \
-            -o pt.ppm --quiet "${flags[@]}") >"$dir/pt.log" 2>&1 || pt_rc=$?
+            -o pt.ppm --quiet ${flags[@]+"${flags[@]}"}) >"$dir/pt.log" 2>&1 || pt_rc=$?
     fi
     rt_rc=0
     wait "$rt_pid" || rt_rc=$?
@@ -267,7 +267,7 @@ for i in "${!NAMES[@]}"; do
     keep_args=()
     [ -n "$KEEP" ] && keep_args=(--keep "$KEEP" $PNG)
     out=$(python3 "$PY" diff "$name" "$mode" "$dir/rt.ppm" "$dir/pt.ppm" --dev "$devs" \
-        "${keep_args[@]}")
+        ${keep_args[@]+"${keep_args[@]}"})
     rc=$?
     printf '%s\n' "$out"
     if [ $rc -ne 0 ]; then ERRORS=$((ERRORS + 1))
