@@ -136,16 +136,15 @@ prismtext_flags() {
 # Tools and RTrace.
 command -v python3 >/dev/null || skip "python3 not found"
 [ -d "$RT_SRC" ] || skip "no RTrace source at $RT_SRC (set PRISMTEXT_SHARED to the shared folder)"
-command -v make >/dev/null || skip "make not found"
-MAKE_CC=()
-if command -v gcc >/dev/null; then :
-elif command -v cc >/dev/null; then MAKE_CC=(CC=cc LINK=cc)
-else skip "no C compiler (gcc or cc) to build RTrace"
-fi
-
 RT_DIR=$ROOT/target/rtrace/src
 RT_BIN=$RT_DIR/rtrace
 if [ ! -x "$RT_BIN" ] || [ -n "$(find "$RT_SRC" -type f -newer "$RT_BIN" -print -quit)" ]; then
+    command -v make >/dev/null || skip "make not found (needed to build RTrace)"
+    MAKE_CC=()
+    if command -v gcc >/dev/null; then :
+    elif command -v cc >/dev/null; then MAKE_CC=(CC=cc LINK=cc)
+    else skip "no C compiler (gcc or cc) to build RTrace"
+    fi
     echo "building RTrace in ${RT_DIR#"$ROOT"/} ..."
     rm -rf "$RT_DIR" && mkdir -p "$RT_DIR" && cp -R "$RT_SRC"/. "$RT_DIR"/ && chmod -R u+w "$RT_DIR" ||
         skip "could not copy $RT_SRC to $RT_DIR"
