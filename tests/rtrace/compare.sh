@@ -13,7 +13,7 @@
 #   --strict      also exit 1 when an entry misses the goal (or could not be compared)
 #
 # Needs: RTrace's source at ../shared/rtrace/src beside the repository (or
-# $PRISMTEXT_SHARED/rtrace/src), a C compiler, make and python3. Without them it prints
+# $PRISMTEXT_SHARED/rtrace/src), python3, and a C compiler and make to build RTrace. Without them it prints
 # `SKIPPED: <why>` and exits 0 (1 with --require). RTrace is built once in target/rtrace/src
 # (rebuilt when its sources are newer). prismtext is $PRISMTEXT_BIN, by default
 # target/release/prismtext (or $CARGO_TARGET_DIR/release/prismtext), built when missing.
