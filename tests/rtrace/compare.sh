@@ -42,7 +42,7 @@ while [ $# -gt 0 ]; do
         --corpus) CORPUS=${2:?--corpus needs a file}; shift 2 ;;
         --require) REQUIRE=1; shift ;;
         --strict) STRICT=1; shift ;;
-        -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+        -h|--help) sed -n '2,19p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
         *) echo "compare.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     esac
 done
