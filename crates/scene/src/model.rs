@@ -625,7 +625,7 @@ pub enum TextureKind {
         turbulence: f64,
         /// Mode as written (the original maps once when > 0, else tiles).
         mode: f64,
-        /// Axis used for u: 0 = x, 1 = y, 2 = z (values outside 0..=2 are refused).
+        /// Axis used for u: 0 = x, 1 = y, 2 = z (the file writes 1, 2, 3; others are refused).
         u_axis: u8,
         /// Axis used for v (different from `u_axis`).
         v_axis: u8,

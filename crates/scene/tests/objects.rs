@@ -107,7 +107,7 @@ fn inline_textures_of_every_shape() {
     let m = "1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1";
     let objects = format!(
         "1 1 1 0 0 0 1\n64 7 0 {m} -1 - default wood\n64 7 1 {m} 0.6 0.4 0.2\n\
-         64 18 0 {m} 0.5 1 0 2 wall.pic\n64 6 0 {m} 0.1 0.2 0.3 2 4\n64 1 0 {m} 2\n\n"
+         64 18 0 {m} 0.5 1 1 3 wall.pic\n64 6 0 {m} 0.1 0.2 0.3 2 4\n64 1 0 {m} 2\n\n"
     );
     let (scene, _) = parse(&scene_with_objects(&objects)).unwrap();
     let t = &scene.objects[0].textures;

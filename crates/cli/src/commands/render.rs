@@ -39,6 +39,11 @@ pub struct Args {
     #[arg(long, default_value_t = 0, value_name = "MODE",
           value_parser = clap::value_parser!(u8).range(0..=2))]
     pub back_faces: u8,
+    /// Set text with its fonts' advance widths and kerning (fonts converted by prismtext carry
+    /// them) instead of RTrace's rule: every glyph advances by its largest x plus SPACING, a
+    /// space by 0.5 plus SPACING (RTrace does not read the metrics).
+    #[arg(long)]
+    pub font_metrics: bool,
     #[command(flatten)]
     pub common: CommonArgs,
 }
@@ -63,6 +68,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
             (2, 0) => BackFaces::Discard,
             _ => BackFaces::Keep,
         },
+        font_metrics: args.font_metrics,
         ..Default::default()
     };
     let (world, report) = match build_world(&scene, &mut fonts, &opts) {

@@ -93,6 +93,38 @@ impl<'w> SceneAccel<'w> {
         }
     }
 
+    /// [`SceneAccel::intersect`] ignoring every hit of the leaf `skip` (rays leaving a convex
+    /// solid from a point a texture moved off its surface: RTrace's rule that such a solid never
+    /// meets its own rays).
+    pub fn intersect_skipping(&self, ray: &Ray, skip: &dyn Shape) -> Option<Hit<'w>> {
+        let mut t_min = 0.0;
+        // A convex solid is crossed at most twice.
+        for _ in 0..3 {
+            let h = self.bvh.intersect(ray, t_min, f64::INFINITY)?;
+            if !std::ptr::addr_eq(h.leaf as *const dyn crate::shape::Leaf, skip as *const dyn Shape) {
+                return Some(h);
+            }
+            t_min = h.t;
+        }
+        None
+    }
+
+    /// Whether something other than the leaf `skip` blocks the shadow ray with `t` in
+    /// `(0, t_max)` (see [`SceneAccel::intersect_skipping`]).
+    pub fn occluded_skipping(&self, ray: &Ray, t_max: f64, skip: &dyn Shape) -> bool {
+        let mut t_min = 0.0;
+        for _ in 0..3 {
+            let Some(h) = self.bvh.intersect(ray, t_min, t_max) else {
+                return false;
+            };
+            if !std::ptr::addr_eq(h.leaf as *const dyn crate::shape::Leaf, skip as *const dyn Shape) {
+                return true;
+            }
+            t_min = h.t;
+        }
+        false
+    }
+
     /// Whether something blocks the shadow ray toward light `light` with `t` in `(0, t_max)`.
     /// `skip`: a leaf known not to block it (the flat surface it leaves); `cache`: the calling
     /// thread's memory of the last blockers.

@@ -31,6 +31,9 @@ pub struct BuildOptions {
     pub patch_subdivisions: usize,
     /// Back faces of polygons and triangles (RTrace's `b`).
     pub back_faces: BackFaces,
+    /// Text objects use their fonts' advance widths and kerning (prismtext's metrics extension)
+    /// instead of RTrace's rule (each glyph advances by its largest x plus SPACING).
+    pub font_metrics: bool,
 }
 
 /// What happens to polygons and triangles seen from behind (RTrace's `b`; a polygon's front is
@@ -52,6 +55,7 @@ impl Default for BuildOptions {
             srgb: false,
             patch_subdivisions: 16,
             back_faces: BackFaces::Keep,
+            font_metrics: false,
         }
     }
 }

@@ -379,6 +379,7 @@ impl Context<'_> {
             extrusion: run.orientation.extrusion,
             scale: run.scale,
             spacing: run.spacing,
+            metrics: self.opts.font_metrics,
         };
         let layout = layout_run(
             &font,

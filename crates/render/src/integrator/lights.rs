@@ -123,10 +123,13 @@ impl<'w> Integrator<'w> {
         let t_max = dist * (1.0 - 1e-9);
         match self.opts.light_mode {
             LightMode::Opaque => {
-                if self
-                    .accel
-                    .occluded(&ray, t_max, li, at.flat_leaf, &mut st.shadows)
-                {
+                let blocked = match at.moved_from {
+                    Some(skip) => self.accel.occluded_skipping(&ray, t_max, skip),
+                    None => self
+                        .accel
+                        .occluded(&ray, t_max, li, at.flat_leaf, &mut st.shadows),
+                };
+                if blocked {
                     Rgb::ZERO
                 } else {
                     b

@@ -58,6 +58,9 @@ struct ShadePoint<'w> {
     n: DVec3,
     /// The leaf hit, when it is flat (it cannot shadow itself).
     flat_leaf: Option<&'w dyn Shape>,
+    /// The leaf hit, when it is a convex solid or flat and a texture moved the shading point: its own
+    /// rays must not meet it.
+    moved_from: Option<&'w dyn Shape>,
     no_shadow: bool,
     level: u32,
     seed: u64,
@@ -124,6 +127,26 @@ impl<'w> Integrator<'w> {
         st: &mut TraceState<'w>,
     ) -> Rgb {
         let Some(hit) = self.accel.intersect(ray) else {
+            return self.world.background;
+        };
+        let len = ray.dir.length();
+        let c = self.shade(ray, &hit, len, level, weight, inside, seed, st);
+        c * self.falloff.factor(hit.t * len)
+    }
+
+    /// [`Integrator::trace`] for a ray that must not meet the leaf `skip`.
+    #[allow(clippy::too_many_arguments)]
+    fn trace_skipping(
+        &self,
+        ray: &Ray,
+        skip: &dyn Shape,
+        level: u32,
+        weight: Rgb,
+        inside: bool,
+        seed: u64,
+        st: &mut TraceState<'w>,
+    ) -> Rgb {
+        let Some(hit) = self.accel.intersect_skipping(ray, skip) else {
             return self.world.background;
         };
         let len = ray.dir.length();
@@ -213,6 +236,8 @@ impl<'w> Integrator<'w> {
             n,
 
             flat_leaf,
+            moved_from: (p != s.p && (hit.leaf.is_convex() || hit.leaf.is_flat()))
+                .then_some(hit.leaf as &dyn Shape),
             no_shadow: surface.no_shadow,
             level,
             seed,
@@ -244,7 +269,12 @@ impl<'w> Integrator<'w> {
             if any_above(w, opts.shading_threshold) {
                 st.stats.secondary += 1;
                 let ray_r = robust::spawn(p, s.p_err, s.ng, r);
-                let c = self.trace(&ray_r, level + 1, w, inside, child(seed, 2), st);
+                let c = match at.moved_from {
+                    Some(skip) if !inside => {
+                        self.trace_skipping(&ray_r, skip, level + 1, w, inside, child(seed, 2), st)
+                    }
+                    _ => self.trace(&ray_r, level + 1, w, inside, child(seed, 2), st),
+                };
                 color += c * sh.mirror_weight(n, r);
             }
         }

@@ -22,6 +22,7 @@ fn layout(font: &LoadedFont, text: &str) -> Option<crate::text::RunLayout> {
         extrusion: DVec3::Z,
         scale: DVec3::ONE,
         spacing: if font.has_metrics() { 0.0 } else { 0.06 },
+        metrics: true,
     };
     // Draw what the font has: unknown characters become spaces.
     let items: Vec<_> = parse_items(&text.replace('/', " "))

@@ -76,6 +76,7 @@ pub fn text_world(
         extrusion: DVec3::NEG_Z,
         scale: DVec3::new(1.0, 1.0, depth),
         spacing: if font.has_metrics() { 0.0 } else { 0.08 },
+        metrics: true,
     };
     let text_mat = MaterialId(0);
     let ground_mat = MaterialId(1);

@@ -134,4 +134,8 @@ impl Leaf for Cuboid {
     fn material(&self) -> MaterialId {
         self.material
     }
+
+    fn is_convex(&self) -> bool {
+        true
+    }
 }

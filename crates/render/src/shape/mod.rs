@@ -252,6 +252,12 @@ pub trait Leaf: Shape {
         None
     }
 
+    /// Whether the leaf is a closed convex solid (a sphere or a box): a ray leaving its
+    /// surface outward cannot meet it again.
+    fn is_convex(&self) -> bool {
+        false
+    }
+
     /// Whether the leaf is flat (a polygon or triangle): a ray leaving its surface cannot meet
     /// it again.
     fn is_flat(&self) -> bool {

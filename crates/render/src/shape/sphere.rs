@@ -106,4 +106,8 @@ impl Leaf for Sphere {
     fn material(&self) -> MaterialId {
         self.material
     }
+
+    fn is_convex(&self) -> bool {
+        true
+    }
 }

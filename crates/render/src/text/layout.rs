@@ -28,6 +28,10 @@ pub struct TextSettings {
     pub scale: DVec3,
     /// Extra advance after each glyph, em units.
     pub spacing: f64,
+    /// Set the glyphs with the font's advance widths and kerning when it has them (prismtext's
+    /// metrics extension); off, every glyph advances by its largest x and a space by 0.5, as
+    /// RTrace does (it does not read the extension).
+    pub metrics: bool,
 }
 
 /// One placed glyph.
@@ -64,7 +68,7 @@ pub fn layout_run(
         .try_normalize()
         .ok_or(TextError::ZeroAdvance)?;
     let sx = settings.scale.x;
-    let metrics = font.has_metrics();
+    let metrics = settings.metrics && font.has_metrics();
     let mut pen = position;
     let mut prev: Option<usize> = None;
     let mut glyphs = Vec::new();

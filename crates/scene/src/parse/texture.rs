@@ -192,13 +192,14 @@ fn octaves(cur: &mut Cursor<'_>, name: &str) -> Res<u32> {
 
 fn axis(cur: &mut Cursor<'_>, which: &str) -> Res<u8> {
     let (a, at) = cur.integer_loc(&format!("a number for the IMAGEMAP {which} axis"))?;
-    if !(0..=2).contains(&a) {
+    // The file numbers the axes 1 (x), 2 (y), 3 (z); the model counts from 0.
+    if !(1..=3).contains(&a) {
         return Err(Error::Syntax {
             location: at,
-            message: format!("the IMAGEMAP {which} axis must be 0 (x), 1 (y) or 2 (z), found {a}"),
+            message: format!("the IMAGEMAP {which} axis must be 1 (x), 2 (y) or 3 (z), found {a}"),
         });
     }
-    Ok(a as u8)
+    Ok(a as u8 - 1)
 }
 
 /// An optional colour map name at the end of the record: `-` (or nothing on the line) means
