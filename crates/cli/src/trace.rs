@@ -5,8 +5,8 @@ use std::io::IsTerminal;
 use std::path::Path;
 
 use indicatif::{ProgressBar, ProgressStyle};
-use prismtext_render::picture::Encoding;
 use prismtext_render::integrator::{LightMode, NormalMode, ShadingModel};
+use prismtext_render::picture::Encoding;
 use prismtext_render::sampler::{AaMode, AaOptions};
 use prismtext_render::{render, RenderOptions, RenderStats, World};
 
@@ -25,7 +25,12 @@ pub struct CommonArgs {
     pub aa_mode: AaModeArg,
     /// Colour-change threshold of supersampling [RTrace A]: corners differ when their RGB
     /// distance exceeds √3·T; negative T compares contrasts; |T| > 0.9 turns supersampling off.
-    #[arg(long, default_value_t = 0.05, value_name = "T", allow_negative_numbers = true)]
+    #[arg(
+        long,
+        default_value_t = 0.05,
+        value_name = "T",
+        allow_negative_numbers = true
+    )]
     pub aa_threshold: f64,
     /// Jitter every eye ray within its cell [RTrace j1].
     #[arg(long)]
@@ -130,9 +135,15 @@ impl CommonArgs {
         };
         finite("--aa-threshold", self.aa_threshold)?;
         let st = finite("--shading-threshold", self.shading_threshold)?;
-        anyhow::ensure!(st >= 0.0, "--shading-threshold must be at least 0, not {st}");
+        anyhow::ensure!(
+            st >= 0.0,
+            "--shading-threshold must be at least 0, not {st}"
+        );
         let ap = finite("--aperture", self.aperture)?;
-        anyhow::ensure!((0.0..=1.0).contains(&ap), "--aperture must be in 0..1, not {ap}");
+        anyhow::ensure!(
+            (0.0..=1.0).contains(&ap),
+            "--aperture must be in 0..1, not {ap}"
+        );
         if let Some(f) = self.focal_distance {
             anyhow::ensure!(
                 f.is_finite() && f > 0.0,

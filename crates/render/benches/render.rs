@@ -11,10 +11,10 @@ use prismtext_ppf::FillRule;
 use prismtext_prism::{Placement, PreparedFigure, PrismInstance};
 use prismtext_render::accel::Bvh;
 use prismtext_render::light::{Falloff, Light, LightKind};
-use prismtext_render::texture::TextureTables;
 use prismtext_render::material::{Material, Rgb, Surface};
 use prismtext_render::sampler::AaOptions;
 use prismtext_render::shape::{GlyphPrism, MaterialId, Polygon, Shape};
+use prismtext_render::texture::TextureTables;
 use prismtext_render::{render, Camera, RenderOptions, World};
 
 const PAPER_D: &str = "/D\n2\n4\nl 0 0\nl 0 23\nc 8 23 25 21 23 0\nl 8 0\n1\nc 6 15 4 -6 23 17\n";

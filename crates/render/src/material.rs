@@ -153,7 +153,10 @@ mod tests {
         assert_eq!(s.specular, Rgb::splat(0.95));
         assert_eq!(s.transmission, Rgb::splat(0.95));
         assert!((s.diffuse_factor.x - 0.28).abs() < 1e-12);
-        assert_eq!(Surface::type1(Rgb::ONE, Rgb::ONE, Rgb::ZERO, 1.0, 1.0, Rgb::ZERO).exponent, 3.0);
+        assert_eq!(
+            Surface::type1(Rgb::ONE, Rgb::ONE, Rgb::ZERO, 1.0, 1.0, Rgb::ZERO).exponent,
+            3.0
+        );
     }
 
     /// Type 2 (spec §3): Kd = (1 − s³)(1 − Kt), Ks the rest, p = 9/(1e-4 + 3 − Σs).

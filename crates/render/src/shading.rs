@@ -217,7 +217,13 @@ mod tests {
         let t = refract(d, DVec3::Y, false, 1.5).unwrap().normalize();
         assert!((0.6 / t.x - 1.5).abs() < 1e-12);
         // From inside at a steep angle: total internal reflection.
-        assert!(refract(DVec3::new(0.9, -0.435_889_894_354_067_4, 0.0), DVec3::Y, true, 1.5).is_none());
+        assert!(refract(
+            DVec3::new(0.9, -0.435_889_894_354_067_4, 0.0),
+            DVec3::Y,
+            true,
+            1.5
+        )
+        .is_none());
     }
 
     /// The Strauss terms at the spec's sample points (§4.3): Fresnel 0 at x = 0, about 0.026
@@ -237,7 +243,14 @@ mod tests {
     /// At normal incidence both models weight the mirror by Ks·(1 − m + m·C).
     #[test]
     fn models_agree_head_on() {
-        let s = Surface::type1(Rgb::new(0.8, 0.4, 0.2), Rgb::splat(0.5), Rgb::splat(0.5), 30.0, 0.5, Rgb::ZERO);
+        let s = Surface::type1(
+            Rgb::new(0.8, 0.4, 0.2),
+            Rgb::splat(0.5),
+            Rgb::splat(0.5),
+            30.0,
+            0.5,
+            Rgb::ZERO,
+        );
         let p = Shader::new(ShadingModel::Phong, s, 1.0);
         let st = Shader::new(ShadingModel::Strauss, s, 1.0);
         let a = p.mirror_weight(DVec3::Z, DVec3::Z);

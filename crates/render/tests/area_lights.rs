@@ -11,9 +11,9 @@ use prismtext_render::accel::Bvh;
 use prismtext_render::geometry::Ray;
 use prismtext_render::integrator::{Integrator, TraceOptions, TraceState};
 use prismtext_render::light::{Falloff, Light, LightKind};
-use prismtext_render::texture::TextureTables;
 use prismtext_render::material::{Material, Rgb, Surface};
 use prismtext_render::shape::{MaterialId, Polygon, Shape, Sphere};
+use prismtext_render::texture::TextureTables;
 use prismtext_render::{Camera, World};
 
 fn world() -> World {

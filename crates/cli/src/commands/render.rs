@@ -104,7 +104,10 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         &world,
         &args.common,
         size,
-        Defaults { aa: 0, model: ShadingModel::Strauss },
+        Defaults {
+            aa: 0,
+            model: ShadingModel::Strauss,
+        },
         enc,
         &args.output,
         |_| (),

@@ -87,7 +87,10 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         &sheet.world,
         &args.common,
         size,
-        Defaults { aa: 2, model: ShadingModel::Phong },
+        Defaults {
+            aa: 2,
+            model: ShadingModel::Phong,
+        },
         Encoding::Direct,
         &args.output,
         |pic| {

@@ -90,7 +90,10 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         &scene.world,
         &args.common,
         size,
-        Defaults { aa: 2, model: ShadingModel::Phong },
+        Defaults {
+            aa: 2,
+            model: ShadingModel::Phong,
+        },
         Encoding::Srgb,
         &args.output,
         |_| (),

@@ -101,7 +101,10 @@ impl<'w> SceneAccel<'w> {
         // A convex solid is crossed at most twice.
         for _ in 0..3 {
             let h = self.bvh.intersect(ray, t_min, f64::INFINITY)?;
-            if !std::ptr::addr_eq(h.leaf as *const dyn crate::shape::Leaf, skip as *const dyn Shape) {
+            if !std::ptr::addr_eq(
+                h.leaf as *const dyn crate::shape::Leaf,
+                skip as *const dyn Shape,
+            ) {
                 return Some(h);
             }
             t_min = h.t;
@@ -117,7 +120,10 @@ impl<'w> SceneAccel<'w> {
             let Some(h) = self.bvh.intersect(ray, t_min, t_max) else {
                 return false;
             };
-            if !std::ptr::addr_eq(h.leaf as *const dyn crate::shape::Leaf, skip as *const dyn Shape) {
+            if !std::ptr::addr_eq(
+                h.leaf as *const dyn crate::shape::Leaf,
+                skip as *const dyn Shape,
+            ) {
                 return true;
             }
             t_min = h.t;

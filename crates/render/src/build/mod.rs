@@ -13,11 +13,11 @@ use crate::accel::Bvh;
 use crate::camera::Camera;
 use crate::error::BuildWarning;
 use crate::light::{Falloff, Light, LightKind};
-use crate::texture::{Texture, TextureTables};
 use crate::material::{Material, Rgb, Surface};
 use crate::picture::srgb_decode;
 use crate::shape::MaterialId;
 use crate::text::FontLibrary;
+use crate::texture::{Texture, TextureTables};
 use crate::world::World;
 use crate::RenderError;
 
@@ -147,11 +147,7 @@ pub fn build_world(
     // Colours keep their signs (the emitter and no-shadow flags) through the decoding.
     let signed = |c: DVec3| -> Rgb {
         let d = col(c.abs());
-        Rgb::new(
-            d.x.copysign(c.x),
-            d.y.copysign(c.y),
-            d.z.copysign(c.z),
-        )
+        Rgb::new(d.x.copysign(c.x), d.y.copysign(c.y), d.z.copysign(c.z))
     };
     let surfaces: Vec<Surface> = scene
         .surfaces

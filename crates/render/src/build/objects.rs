@@ -148,7 +148,12 @@ impl Context<'_> {
     }
 
     /// What a CSG or list node `o` passes to its members, on top of what it inherited.
-    fn inherit(&mut self, o: &sff::Object, inh: &Inherited, list: bool) -> Result<Inherited, RenderError> {
+    fn inherit(
+        &mut self,
+        o: &sff::Object,
+        inh: &Inherited,
+        list: bool,
+    ) -> Result<Inherited, RenderError> {
         let textures = match inh.textures {
             Some(t) => Some(t),
             None => self.own_textures(o)?,

@@ -6,10 +6,10 @@ use glam::DVec3;
 
 use super::{Integrator, LightMode, ShadePoint, ADAPTIVE_MIN_SAMPLES, PROBES};
 use crate::geometry::{robust, Ray};
+use crate::integrator::TraceState;
 use crate::light::{square_frame, Light, LightKind, Sampling, SphereSpiral};
 use crate::material::Rgb;
 use crate::random::{point_hash, unit_f64};
-use crate::integrator::TraceState;
 use crate::shading::{any_above, EPSILON};
 use crate::shape::{Hit, Shape};
 
@@ -32,7 +32,12 @@ impl<'w> Integrator<'w> {
         let to = l * dist;
         // The jitter of sample (i, j): one hash of the point's sample seed, level and light.
         let jitter = |i: u32, j: u32| -> f64 {
-            unit_f64(point_hash(at.seed, at.level, li, (u64::from(i) << 32) | u64::from(j)))
+            unit_f64(point_hash(
+                at.seed,
+                at.level,
+                li,
+                (u64::from(i) << 32) | u64::from(j),
+            ))
         };
         match self.sampling[li] {
             Sampling::Point => self.point_brightness(at, li, light, l, dist, st),
@@ -179,7 +184,7 @@ impl<'w> Integrator<'w> {
             let ju = unit_f64(point_hash(at.seed, at.level, li, u64::from(i)));
             let lp = light.spiral_point(i, ju, self.spiral.longitude(i, spin));
             let to = lp - at.p;
-            if !(at.n.dot(to) > 0.0) {
+            if at.n.dot(to).partial_cmp(&0.0) != Some(std::cmp::Ordering::Greater) {
                 return None;
             }
             let dist = to.length();

@@ -8,11 +8,11 @@ use glam::DVec3;
 use crate::accel::Bvh;
 use crate::camera::Camera;
 use crate::light::Falloff;
-use crate::texture::TextureTables;
 use crate::light::{Light, LightKind};
 use crate::material::{Material, Rgb, Surface};
 use crate::shape::{GlyphPrism, MaterialId, Shape};
 use crate::text::LoadedFont;
+use crate::texture::TextureTables;
 use crate::world::World;
 use crate::RenderError;
 

@@ -9,11 +9,11 @@ use crate::accel::Bvh;
 use crate::camera::Camera;
 use crate::geometry::Aabb;
 use crate::light::Falloff;
-use crate::texture::TextureTables;
 use crate::light::{Light, LightKind};
 use crate::material::{Material, Rgb, Surface};
 use crate::shape::{GlyphPrism, MaterialId, Polygon, Shape};
 use crate::text::{layout_run, LoadedFont, TextError, TextSettings};
+use crate::texture::TextureTables;
 use crate::world::World;
 use crate::RenderError;
 

@@ -94,7 +94,11 @@ impl Polygon {
         // The raw normal's side is RTrace's: that of its first three vertices (which the
         // Strauss model's incidence factor reads), for concave outlines too.
         let first = (verts[1] - verts[0]).cross(verts[2] - verts[0]);
-        let normal = if first.dot(n) < 0.0 { -n / len } else { n / len };
+        let normal = if first.dot(n) < 0.0 {
+            -n / len
+        } else {
+            n / len
+        };
         let dominant = normal.abs().max_position();
         let axes = match dominant {
             0 => (1, 2),
