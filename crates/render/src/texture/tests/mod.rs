@@ -4,6 +4,7 @@
 
 mod colors;
 mod normals;
+mod reference;
 mod sweep;
 
 use std::path::Path;
