@@ -3,12 +3,13 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use prismtext_render::build::{build_world, BuildOptions};
+use prismtext_render::build::{build_world, BackFaces, BuildOptions};
 use prismtext_render::picture::Encoding;
 use prismtext_render::text::{FontLibrary, SearchPaths};
-use prismtext_render::World;
 
-use crate::trace::{trace_and_save, CommonArgs};
+use prismtext_render::integrator::ShadingModel;
+
+use crate::trace::{trace_and_save, CommonArgs, Defaults};
 
 /// Render an RTrace SFF scene to PNG or PPM (by the output's extension).
 #[derive(clap::Args, Debug)]
@@ -25,12 +26,19 @@ pub struct Args {
     /// Print scene statistics: primitives, glyph instances, shared figures, memory.
     #[arg(long)]
     pub stats: bool,
-    /// Image width in pixels [default: 640, or from --height and the view's aspect].
+    /// Image width in pixels [RTrace w] [default: 256, or the height when only that is given].
     #[arg(long)]
     pub width: Option<u32>,
-    /// Image height in pixels [default: from the width and the view angles (square pixels)].
+    /// Image height in pixels [RTrace h] [default: 256, or the width when only that is given].
+    /// The view's two angles span the width and the height whatever their ratio, as in RTrace.
     #[arg(long)]
     pub height: Option<u32>,
+    /// Back faces of polygons and triangles [RTrace b]: 0 visible, 1 rays pass through faces
+    /// seen from behind, 2 faces turned away from the gaze are dropped (any --light-mode but
+    /// 0 forces 0, as in RTrace).
+    #[arg(long, default_value_t = 0, value_name = "MODE",
+          value_parser = clap::value_parser!(u8).range(0..=2))]
+    pub back_faces: u8,
     #[command(flatten)]
     pub common: CommonArgs,
 }
@@ -50,6 +58,11 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     let mut fonts = FontLibrary::new(SearchPaths::for_scene(scene.base_dir.as_deref()));
     let opts = BuildOptions {
         srgb: args.srgb,
+        back_faces: match (args.back_faces, args.common.light_mode) {
+            (1, 0) => BackFaces::Cull,
+            (2, 0) => BackFaces::Discard,
+            _ => BackFaces::Keep,
+        },
         ..Default::default()
     };
     let (world, report) = match build_world(&scene, &mut fonts, &opts) {
@@ -80,17 +93,24 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     } else {
         Encoding::Direct
     };
-    let size = image_size(&world, args.width, args.height);
-    trace_and_save(&world, &args.common, size, enc, &args.output, |_| ())?;
+    let size = image_size(args.width, args.height);
+    trace_and_save(
+        &world,
+        &args.common,
+        size,
+        Defaults { aa: 0, model: ShadingModel::Strauss },
+        enc,
+        &args.output,
+        |_| (),
+    )?;
     Ok(ExitCode::SUCCESS)
 }
 
-/// The image size: explicit sizes win; a missing one follows from the view's aspect.
-fn image_size(world: &World, width: Option<u32>, height: Option<u32>) -> (u32, u32) {
+/// The image size as RTrace chooses it: 256×256 by default, square when only one side is given.
+fn image_size(width: Option<u32>, height: Option<u32>) -> (u32, u32) {
     match (width, height) {
         (Some(w), Some(h)) => (w, h),
-        (Some(w), None) => (w, world.camera.natural_height(w)),
-        (None, Some(h)) => (world.camera.natural_width(h), h),
-        (None, None) => (640, world.camera.natural_height(640)),
+        (Some(s), None) | (None, Some(s)) => (s, s),
+        (None, None) => (256, 256),
     }
 }
