@@ -204,6 +204,25 @@ mod tests {
         }
     }
 
+    proptest::proptest! {
+        /// Diagonally dominant matrices (always invertible) invert to a two-sided inverse.
+        #[test]
+        fn random_inverse_round_trips(
+            entries in proptest::collection::vec(-1.0f64..1.0, 16),
+            diagonal in proptest::collection::vec(4.5f64..9.0, 4),
+        ) {
+            let mut m = [[0.0; 4]; 4];
+            for (i, row) in m.iter_mut().enumerate() {
+                for (j, x) in row.iter_mut().enumerate() {
+                    *x = entries[4 * i + j] + if i == j { diagonal[i] } else { 0.0 };
+                }
+            }
+            let inv = invert(&m).unwrap();
+            assert_identity(&mul(&m, &inv), 1e-12);
+            assert_identity(&mul(&inv, &m), 1e-12);
+        }
+    }
+
     #[test]
     fn singular_matrices_are_refused() {
         let zero_row = [

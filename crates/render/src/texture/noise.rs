@@ -401,6 +401,28 @@ mod tests {
         }
     }
 
+    fn point() -> impl proptest::strategy::Strategy<Value = DVec3> {
+        use proptest::prelude::*;
+        (-1e4f64..1e4, -1e4f64..1e4, -1e4f64..1e4).prop_map(|(x, y, z)| DVec3::new(x, y, z))
+    }
+
+    proptest::proptest! {
+        /// noise is in [0, 1]; both forms are Lipschitz (a small step moves them little) and
+        /// periodic with the hash: shifting by 4096 on an axis gives the same cell data.
+        #[test]
+        fn noise_range_continuity_and_period(p in point(), d in point()) {
+            let n = noise();
+            let v = n.noise(p);
+            proptest::prop_assert!((0.0..=1.0).contains(&v));
+            let step = d.normalize_or_zero() * 1e-6;
+            proptest::prop_assert!((n.noise(p + step) - v).abs() < 1e-4);
+            proptest::prop_assert!((n.noise2(p + step) - n.noise2(p)).abs().max_element() < 1e-4);
+            let q = p.floor() + DVec3::splat(0.5);
+            let shifted = q + DVec3::new(4096.0, 0.0, 0.0);
+            proptest::prop_assert_eq!(n.noise(q), n.noise(shifted));
+        }
+    }
+
     #[test]
     fn wave_sources_are_unit_noise_directions() {
         let mut r = RtraceRandom::seeded();
