@@ -7,7 +7,8 @@
 //! point, its matrices and its displacements carry over along the list (spec §8.1).
 //!
 //! Files: `random` (the random stream), `tables` (hash, value and sine tables), `noise` (the
-//! noise functions), `color_map`, `image_map`, `matrix` (the inverse texture matrix), `kinds`
+//! noise functions), `color_map`, `image_map`, `matrix` (the inverse texture matrix), `seeding` (RTrace's draws
+//! before seeding), `kinds`
 //! (the 20 kinds as prepared), `evaluate` (what each does at a hit).
 
 use std::path::Path;
@@ -25,6 +26,7 @@ mod kinds;
 mod matrix;
 mod noise;
 mod random;
+mod seeding;
 mod tables;
 
 #[cfg(test)]
@@ -103,6 +105,13 @@ impl TextureTables {
         let noise = Noise::new(&mut random);
         let waves = noise.waves(&mut random);
         TextureTables { noise, waves }
+    }
+
+    /// The tables RTrace builds for `scene`: [`TextureTables::rtrace`] with the draws reading
+    /// the scene makes before seeding (CSG sides of more than two operands with CSG operands
+    /// where RTrace looks for the place of a union; see `seeding.rs`).
+    pub fn for_scene(scene: &sff::Scene) -> Self {
+        TextureTables::rtrace(seeding::draws_before_seed(scene))
     }
 }
 
