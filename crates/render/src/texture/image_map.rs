@@ -3,8 +3,9 @@
 //!
 //! Two file formats are accepted, as RTrace writes them: PPM (`P6`, width, height, maxval 255,
 //! one whitespace byte, then RGB bytes) and PIC (width and height as 16-bit little-endian
-//! numbers, then RGB bytes). RTrace chooses by its output-format option; here a file starting
-//! with `P6` is PPM and anything else PIC.
+//! numbers, then RGB bytes). RTrace reads image maps in the format of its own output (option
+//! `O`) and, for PPM, takes the pixel data to start where it would in RTrace's header for the
+//! **output** picture; [`ImageFormat`] selects that behaviour or detection by content.
 
 use std::path::{Path, PathBuf};
 use std::sync::Arc;
@@ -17,6 +18,26 @@ use super::noise::frac;
 /// The byte RTrace gets when it reads past the end of the file (`getc`'s EOF as a byte).
 const PAST_END: u8 = 255;
 
+/// How image-map files are read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum ImageFormat {
+    /// By content: a file starting with `P6` is PPM, anything else PIC; pixel data right after
+    /// the file's own header.
+    #[default]
+    Detect,
+    /// As RTrace with PIC output (`O0`, its default): every file is PIC.
+    Pic,
+    /// As RTrace with PPM output (`O1`) of a `width` × `height` picture: the file must have a
+    /// `P6` header, and its pixel data is read from the length of RTrace's own header for the
+    /// output picture (`P6\n{width}\n{height}\n255\n`), whatever the file's header length.
+    Ppm {
+        /// Output picture width.
+        width: u32,
+        /// Output picture height.
+        height: u32,
+    },
+}
+
 /// A picture's pixel bytes (RGB, rows from the top of the file) and size.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Image {
@@ -28,7 +49,7 @@ pub struct Image {
 
 impl Image {
     /// Finds `name` next to the scene (`scene_dir`), then in the working directory, and reads it.
-    pub fn open(name: &str, scene_dir: &Path) -> Result<Self, TextureError> {
+    pub fn open(name: &str, scene_dir: &Path, format: ImageFormat) -> Result<Self, TextureError> {
         let beside = scene_dir.join(name);
         let path = if beside.is_file() || !Path::new(name).is_file() {
             beside
@@ -49,13 +70,31 @@ impl Image {
             path: path.clone(),
             source,
         })?;
-        Image::parse(&bytes).map_err(|reason| TextureError::ImageFormat { path, reason })
+        Image::parse_as(&bytes, format).map_err(|reason| TextureError::ImageFormat { path, reason })
     }
 
-    /// Reads a PPM (`P6`, maxval 255) or PIC picture from its bytes.
+    /// Reads a PPM (`P6`, maxval 255) or PIC picture from its bytes, telling them apart by
+    /// content.
+    #[cfg(test)]
     pub fn parse(bytes: &[u8]) -> Result<Self, String> {
-        let (width, height, start) = if bytes.starts_with(b"P6") {
-            ppm_header(bytes)?
+        Image::parse_as(bytes, ImageFormat::Detect)
+    }
+
+    /// Reads a picture from its bytes in `format`.
+    pub fn parse_as(bytes: &[u8], format: ImageFormat) -> Result<Self, String> {
+        let ppm = match format {
+            ImageFormat::Detect => bytes.starts_with(b"P6"),
+            ImageFormat::Pic => false,
+            ImageFormat::Ppm { .. } => true,
+        };
+        let (width, height, start) = if ppm {
+            let (w, h, start) = ppm_header(bytes)?;
+            match format {
+                ImageFormat::Ppm { width, height } => {
+                    (w, h, format!("P6\n{width}\n{height}\n255\n").len())
+                }
+                _ => (w, h, start),
+            }
         } else {
             if bytes.len() < 4 {
                 return Err("the PIC header (4 bytes) is missing".into());
@@ -72,7 +111,7 @@ impl Image {
         Ok(Image {
             width,
             height,
-            data: Arc::from(&bytes[start..]),
+            data: Arc::from(bytes.get(start..).unwrap_or_default()),
         })
     }
 
@@ -136,6 +175,9 @@ impl Image {
 /// Width, height and pixel-data offset of a `P6` header: four whitespace-separated words
 /// (`P6`, width, height, `255`) and one whitespace byte.
 fn ppm_header(bytes: &[u8]) -> Result<(usize, usize, usize), String> {
+    if !bytes.starts_with(b"P6") {
+        return Err("not a PPM picture (no P6 header)".into());
+    }
     let mut at = 0;
     let mut words = Vec::with_capacity(4);
     while words.len() < 4 {
@@ -253,8 +295,67 @@ mod tests {
     }
 
     #[test]
+    fn rtrace_formats_follow_the_output() {
+        // A 3x2 PPM whose header is 2 bytes longer than RTrace's for a 9x9 output: RTrace reads
+        // its pixel data from byte 11 ("P6\n9\n9\n255\n"), 2 bytes early.
+        let mut f = b"P6\n3\n2\n  255\n".to_vec();
+        f.extend(pixels());
+        let img = Image::parse_as(
+            &f,
+            ImageFormat::Ppm {
+                width: 9,
+                height: 9,
+            },
+        )
+        .unwrap();
+        assert_eq!(&img.data[..4], b"5\n\0\x01");
+        assert_eq!(
+            Image::parse_as(&f, ImageFormat::Detect).unwrap().data[..],
+            pixels()[..]
+        );
+        // The same header length as the output's: the pixels themselves.
+        let img = Image::parse_as(
+            &ppm(),
+            ImageFormat::Ppm {
+                width: 3,
+                height: 2,
+            },
+        )
+        .unwrap();
+        assert_eq!(&img.data[..], &pixels()[..]);
+        let mut f = b"P6\n3\n2\n255\n".to_vec();
+        f.extend(pixels());
+        let img = Image::parse_as(
+            &f,
+            ImageFormat::Ppm {
+                width: 4,
+                height: 7,
+            },
+        )
+        .unwrap();
+        assert_eq!(&img.data[..], &pixels()[..]);
+        // PIC output: a PPM file is read as PIC ("P6" = 13904 wide).
+        let img = Image::parse_as(&f, ImageFormat::Pic).unwrap();
+        assert_eq!(img.width(), usize::from(u16::from_le_bytes(*b"P6")));
+        // PPM output and a PIC file: refused, as RTrace does.
+        assert!(Image::parse_as(
+            &pic(),
+            ImageFormat::Ppm {
+                width: 3,
+                height: 2
+            }
+        )
+        .is_err());
+    }
+
+    #[test]
     fn missing_file_names_the_file() {
-        let e = Image::open("no-such-picture.ppm", Path::new("/nonexistent-dir")).unwrap_err();
+        let e = Image::open(
+            "no-such-picture.ppm",
+            Path::new("/nonexistent-dir"),
+            ImageFormat::Detect,
+        )
+        .unwrap_err();
         assert!(e.to_string().contains("no-such-picture.ppm"), "{e}");
     }
 }

@@ -8,7 +8,7 @@ use prismtext_scene as sff;
 
 use super::color_map::ColorMap;
 use super::error::TextureError;
-use super::image_map::Image;
+use super::image_map::{Image, ImageFormat};
 
 /// RTrace's ε (`ROUNDOFF`).
 const EPSILON: f64 = 1e-12;
@@ -189,7 +189,11 @@ fn surface_index(id: u32) -> Option<usize> {
 impl Kind {
     /// The kind RTrace stores for a parsed texture (derived constants computed, colour maps
     /// checked, the image file of an image map read next to the scene).
-    pub fn prepare(kind: &sff::TextureKind, scene_dir: &Path) -> Result<Self, TextureError> {
+    pub fn prepare(
+        kind: &sff::TextureKind,
+        scene_dir: &Path,
+        image_format: ImageFormat,
+    ) -> Result<Self, TextureError> {
         use sff::TextureKind as T;
         Ok(match kind {
             T::Null => Kind::Null,
@@ -309,7 +313,7 @@ impl Kind {
                     once: *mode > EPSILON,
                     u_axis: usize::from(*u_axis),
                     v_axis: usize::from(*v_axis),
-                    image: Image::open(file, scene_dir)?,
+                    image: Image::open(file, scene_dir, image_format)?,
                 }
             }
             T::Gloss { scale } => Kind::Gloss { scale: *scale },

@@ -33,6 +33,7 @@ mod tables;
 mod tests;
 
 pub use error::TextureError;
+pub use image_map::ImageFormat;
 
 use evaluate::Hit;
 use kinds::Kind;
@@ -51,15 +52,26 @@ pub struct Texture {
 
 impl Texture {
     /// Prepares a scene texture: inverts its matrix, checks its colour map and reads its image
-    /// file (image names relative to `scene_dir`, then to the working directory).
+    /// file (image names relative to `scene_dir`, then to the working directory; the format
+    /// told by the file's content).
     pub fn prepare(t: &sff::Texture, scene_dir: &Path) -> Result<Self, TextureError> {
+        Texture::prepare_with(t, scene_dir, ImageFormat::Detect)
+    }
+
+    /// [`Texture::prepare`], reading image maps as `image_format` says (RTrace reads them in
+    /// the format of its output picture, [`ImageFormat::Pic`] or [`ImageFormat::Ppm`]).
+    pub fn prepare_with(
+        t: &sff::Texture,
+        scene_dir: &Path,
+        image_format: ImageFormat,
+    ) -> Result<Self, TextureError> {
         let inverse = t
             .transform
             .as_ref()
             .map(|m| TextureMatrix::from_written(&m.rows))
             .transpose()?;
         Ok(Texture {
-            kind: Kind::prepare(&t.kind, scene_dir)?,
+            kind: Kind::prepare(&t.kind, scene_dir, image_format)?,
             inverse,
         })
     }
