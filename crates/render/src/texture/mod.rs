@@ -6,10 +6,11 @@
 //! texture first mapping the working point through the inverse of its own matrix; the working
 //! point, its matrices and its displacements carry over along the list (spec §8.1).
 //!
-//! Files: `random` (the random stream), `tables` (hash, value and sine tables), `noise` (the
-//! noise functions), `color_map`, `image_map`, `matrix` (the inverse texture matrix), `seeding` (RTrace's draws
-//! before seeding), `kinds`
-//! (the 20 kinds as prepared), `evaluate` (what each does at a hit).
+//! Files: `random` (the random stream), `seeding` (RTrace's draws before seeding), `tables`
+//! (hash, value and sine tables), `noise` (the noise functions), `color_map`, `image_map`,
+//! `matrix` (the inverse texture matrix), `kinds` (the 20 kinds as prepared), `evaluate` (what
+//! each does at a hit). `tests/reference.rs` checks the whole against RTrace's own results,
+//! bit for bit.
 
 use std::path::Path;
 
@@ -103,7 +104,7 @@ pub struct TextureTables {
 
 impl TextureTables {
     /// The tables RTrace builds for a scene, after `draws_before_seed` draws of its generator
-    /// made while reading (CSG nodes whose two children are both CSG nodes; usually 0).
+    /// made while reading the scene (usually 0; [`TextureTables::for_scene`] finds the number).
     ///
     /// Draws before seeding come from an unseeded generator, which yields zeros, so they fill
     /// RTrace's shuffle table with zeros: every count from 1 on gives the same tables, which

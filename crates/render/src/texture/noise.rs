@@ -15,11 +15,34 @@ const LATTICE_SHIFT: f64 = 1_073_741_823.0;
 pub const WAVE_COUNT: usize = 10;
 
 /// The shared noise state: hash permutation, value table, sine table.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct Noise {
     hash: Box<[u16; HASH_SIZE]>,
     values: [f64; VALUE_COUNT],
     sine: Box<[f64; SINE_COUNT]>,
+}
+
+impl std::fmt::Debug for Noise {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // The tables themselves are 5000 numbers: show their sizes and first entries.
+        f.debug_struct("Noise")
+            .field(
+                "hash",
+                &format_args!(
+                    "[{}, {}, … {} entries]",
+                    self.hash[0], self.hash[1], HASH_SIZE
+                ),
+            )
+            .field(
+                "values",
+                &format_args!(
+                    "[{}, {}, … {} entries]",
+                    self.values[0], self.values[1], VALUE_COUNT
+                ),
+            )
+            .field("sine", &format_args!("{} entries", SINE_COUNT))
+            .finish()
+    }
 }
 
 /// The ten wave sources of ripples and waves: unit directions and weights in `[0, 1)`.
