@@ -200,13 +200,9 @@ impl Kind {
             T::Checker { surface } => Kind::Checker {
                 surface: surface_index(*surface),
             },
-            T::Blotch {
-                scale,
-                surface,
-                color_map,
-            } => {
-                // The map is read (and must be readable) but not used.
-                map(color_map)?;
+            T::Blotch { scale, surface, .. } => {
+                // RTrace does not even read a blotch's map name (it skips the rest of the
+                // record), so an unreadable map is no error here.
                 Kind::Blotch {
                     scale: *scale,
                     surface: surface_index(*surface),

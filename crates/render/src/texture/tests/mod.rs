@@ -185,6 +185,19 @@ fn missing_image_and_colour_map_are_errors() {
     };
     let e = Texture::prepare(&t, Path::new(".")).unwrap_err();
     assert!(e.to_string().contains("absent.map"), "{e}");
+    // Blotch's map is never read by RTrace: no error.
+    let t = sff::Texture {
+        kind: sff::TextureKind::Blotch {
+            scale: 0.5,
+            surface: 1,
+            color_map: Some(sff::ColorMap {
+                name: "absent.map".into(),
+                colors: None,
+            }),
+        },
+        ..t
+    };
+    assert!(Texture::prepare(&t, Path::new(".")).is_ok());
 }
 
 #[test]
