@@ -66,9 +66,11 @@ impl Texture {
         scene_dir: &Path,
         image_format: ImageFormat,
     ) -> Result<Self, TextureError> {
+        // RTrace's "no transform": every entry below ε (the parser already drops all zeros).
         let inverse = t
             .transform
             .as_ref()
+            .filter(|m| m.rows.iter().flatten().any(|x| x.abs() >= 1e-12))
             .map(|m| TextureMatrix::from_written(&m.rows))
             .transpose()?;
         Ok(Texture {

@@ -138,6 +138,13 @@ fn matrices_compose_along_the_list() {
 }
 
 #[test]
+fn a_matrix_of_entries_below_epsilon_is_no_transform() {
+    let tiny = [[1e-13; 4]; 4];
+    let t = texture_with(sff::TextureKind::Spotted { color_map: None }, Some(tiny));
+    assert_eq!(t, texture(sff::TextureKind::Spotted { color_map: None }));
+}
+
+#[test]
 fn singular_matrix_is_an_error() {
     let t = sff::Texture {
         kind: sff::TextureKind::Null,
