@@ -6,9 +6,11 @@
 //! texture first mapping the working point through the inverse of its own matrix; the working
 //! point, its matrices and its displacements carry over along the list (spec §8.1).
 //!
-//! Files: `random` (the random stream), `tables` (hash, value and sine tables), `noise` (the
-//! noise functions), `color_map`, `image_map`, `matrix` (the inverse texture matrix), `kinds`
-//! (the 20 kinds as prepared), `evaluate` (what each does at a hit).
+//! Files: `random` (the random stream), `seeding` (RTrace's draws before seeding), `tables`
+//! (hash, value and sine tables), `noise` (the noise functions), `color_map`, `image_map`,
+//! `matrix` (the inverse texture matrix), `kinds` (the 20 kinds as prepared), `evaluate` (what
+//! each does at a hit). `tests/reference.rs` checks the whole against RTrace's own results,
+//! bit for bit.
 
 use std::path::Path;
 
@@ -25,12 +27,14 @@ mod kinds;
 mod matrix;
 mod noise;
 mod random;
+mod seeding;
 mod tables;
 
 #[cfg(test)]
 mod tests;
 
 pub use error::TextureError;
+pub use image_map::ImageFormat;
 
 use evaluate::Hit;
 use kinds::Kind;
@@ -49,15 +53,28 @@ pub struct Texture {
 
 impl Texture {
     /// Prepares a scene texture: inverts its matrix, checks its colour map and reads its image
-    /// file (image names relative to `scene_dir`, then to the working directory).
+    /// file (image names relative to `scene_dir`, then to the working directory; the format
+    /// told by the file's content).
     pub fn prepare(t: &sff::Texture, scene_dir: &Path) -> Result<Self, TextureError> {
+        Texture::prepare_with(t, scene_dir, ImageFormat::Detect)
+    }
+
+    /// [`Texture::prepare`], reading image maps as `image_format` says (RTrace reads them in
+    /// the format of its output picture, [`ImageFormat::Pic`] or [`ImageFormat::Ppm`]).
+    pub fn prepare_with(
+        t: &sff::Texture,
+        scene_dir: &Path,
+        image_format: ImageFormat,
+    ) -> Result<Self, TextureError> {
+        // RTrace's "no transform": every entry below ε (the parser already drops all zeros).
         let inverse = t
             .transform
             .as_ref()
+            .filter(|m| m.rows.iter().flatten().any(|x| x.abs() >= 1e-12))
             .map(|m| TextureMatrix::from_written(&m.rows))
             .transpose()?;
         Ok(Texture {
-            kind: Kind::prepare(&t.kind, scene_dir)?,
+            kind: Kind::prepare(&t.kind, scene_dir, image_format)?,
             inverse,
         })
     }
@@ -89,7 +106,7 @@ pub struct TextureTables {
 
 impl TextureTables {
     /// The tables RTrace builds for a scene, after `draws_before_seed` draws of its generator
-    /// made while reading (CSG nodes whose two children are both CSG nodes; usually 0).
+    /// made while reading the scene (usually 0; [`TextureTables::for_scene`] finds the number).
     ///
     /// Draws before seeding come from an unseeded generator, which yields zeros, so they fill
     /// RTrace's shuffle table with zeros: every count from 1 on gives the same tables, which
@@ -103,6 +120,13 @@ impl TextureTables {
         let noise = Noise::new(&mut random);
         let waves = noise.waves(&mut random);
         TextureTables { noise, waves }
+    }
+
+    /// The tables RTrace builds for `scene`: [`TextureTables::rtrace`] with the draws reading
+    /// the scene makes before seeding (CSG sides of more than two operands with CSG operands
+    /// where RTrace looks for the place of a union; see `seeding.rs`).
+    pub fn for_scene(scene: &sff::Scene) -> Self {
+        TextureTables::rtrace(seeding::draws_before_seed(scene))
     }
 }
 

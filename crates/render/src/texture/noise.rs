@@ -15,11 +15,34 @@ const LATTICE_SHIFT: f64 = 1_073_741_823.0;
 pub const WAVE_COUNT: usize = 10;
 
 /// The shared noise state: hash permutation, value table, sine table.
-#[derive(Clone, Debug)]
+#[derive(Clone)]
 pub struct Noise {
     hash: Box<[u16; HASH_SIZE]>,
     values: [f64; VALUE_COUNT],
     sine: Box<[f64; SINE_COUNT]>,
+}
+
+impl std::fmt::Debug for Noise {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        // The tables themselves are 5000 numbers: show their sizes and first entries.
+        f.debug_struct("Noise")
+            .field(
+                "hash",
+                &format_args!(
+                    "[{}, {}, … {} entries]",
+                    self.hash[0], self.hash[1], HASH_SIZE
+                ),
+            )
+            .field(
+                "values",
+                &format_args!(
+                    "[{}, {}, … {} entries]",
+                    self.values[0], self.values[1], VALUE_COUNT
+                ),
+            )
+            .field("sine", &format_args!("{} entries", SINE_COUNT))
+            .finish()
+    }
 }
 
 /// The ten wave sources of ripples and waves: unit directions and weights in `[0, 1)`.
@@ -398,6 +421,28 @@ mod tests {
         for k in 0..1000 {
             let v = k as f64 * 0.0123;
             assert!((n.cycloidal(v) - (std::f64::consts::TAU * v).sin()).abs() < 0.0064);
+        }
+    }
+
+    fn point() -> impl proptest::strategy::Strategy<Value = DVec3> {
+        use proptest::prelude::*;
+        (-1e4f64..1e4, -1e4f64..1e4, -1e4f64..1e4).prop_map(|(x, y, z)| DVec3::new(x, y, z))
+    }
+
+    proptest::proptest! {
+        /// noise is in [0, 1]; both forms are Lipschitz (a small step moves them little) and
+        /// periodic with the hash: shifting by 4096 on an axis gives the same cell data.
+        #[test]
+        fn noise_range_continuity_and_period(p in point(), d in point()) {
+            let n = noise();
+            let v = n.noise(p);
+            proptest::prop_assert!((0.0..=1.0).contains(&v));
+            let step = d.normalize_or_zero() * 1e-6;
+            proptest::prop_assert!((n.noise(p + step) - v).abs() < 1e-4);
+            proptest::prop_assert!((n.noise2(p + step) - n.noise2(p)).abs().max_element() < 1e-4);
+            let q = p.floor() + DVec3::splat(0.5);
+            let shifted = q + DVec3::new(4096.0, 0.0, 0.0);
+            proptest::prop_assert_eq!(n.noise(q), n.noise(shifted));
         }
     }
 

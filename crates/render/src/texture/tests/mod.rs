@@ -4,6 +4,7 @@
 
 mod colors;
 mod normals;
+mod reference;
 mod sweep;
 
 use std::path::Path;
@@ -137,6 +138,13 @@ fn matrices_compose_along_the_list() {
 }
 
 #[test]
+fn a_matrix_of_entries_below_epsilon_is_no_transform() {
+    let tiny = [[1e-13; 4]; 4];
+    let t = texture_with(sff::TextureKind::Spotted { color_map: None }, Some(tiny));
+    assert_eq!(t, texture(sff::TextureKind::Spotted { color_map: None }));
+}
+
+#[test]
 fn singular_matrix_is_an_error() {
     let t = sff::Texture {
         kind: sff::TextureKind::Null,
@@ -184,6 +192,19 @@ fn missing_image_and_colour_map_are_errors() {
     };
     let e = Texture::prepare(&t, Path::new(".")).unwrap_err();
     assert!(e.to_string().contains("absent.map"), "{e}");
+    // Blotch's map is never read by RTrace: no error.
+    let t = sff::Texture {
+        kind: sff::TextureKind::Blotch {
+            scale: 0.5,
+            surface: 1,
+            color_map: Some(sff::ColorMap {
+                name: "absent.map".into(),
+                colors: None,
+            }),
+        },
+        ..t
+    };
+    assert!(Texture::prepare(&t, Path::new(".")).is_ok());
 }
 
 #[test]
