@@ -211,7 +211,7 @@ pub fn build_world(
         lights,
         materials,
         surfaces,
-        texture_tables: TextureTables::rtrace(0),
+        texture_tables: TextureTables::for_scene(scene),
         root: Bvh::new(shapes),
         falloff: Falloff::rtrace((v.look - v.eye).length()),
     };

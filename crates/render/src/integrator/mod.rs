@@ -58,8 +58,9 @@ struct ShadePoint<'w> {
     n: DVec3,
     /// The leaf hit, when it is flat (it cannot shadow itself).
     flat_leaf: Option<&'w dyn Shape>,
-    /// The leaf hit, when it is a convex solid or flat and a texture moved the shading point: its own
-    /// rays must not meet it.
+    /// The leaf hit, when it is a convex solid or flat and a texture moved the shading point or
+    /// bent its normal: its own rays must not meet it (RTrace's rule for such leaves; without
+    /// textures the geometry already guarantees it).
     moved_from: Option<&'w dyn Shape>,
     no_shadow: bool,
     level: u32,
@@ -236,8 +237,9 @@ impl<'w> Integrator<'w> {
             n,
 
             flat_leaf,
-            moved_from: (p != s.p && (hit.leaf.is_convex() || hit.leaf.is_flat()))
-                .then_some(hit.leaf as &dyn Shape),
+            moved_from: ((p != s.p || (textured && self.modifies_normal[mid]))
+                && (hit.leaf.is_convex() || hit.leaf.is_flat()))
+            .then_some(hit.leaf as &dyn Shape),
             no_shadow: surface.no_shadow,
             level,
             seed,
