@@ -64,14 +64,8 @@ fn world() -> World {
             LightKind::Point,
         )],
         materials: vec![
-            Material {
-                surface: Surface::matte(Rgb::new(0.85, 0.82, 0.75)),
-                ior: 1.0,
-            },
-            Material {
-                surface: Surface::matte(Rgb::new(0.15, 0.3, 0.8)),
-                ior: 1.0,
-            },
+            Material::plain(Surface::matte(Rgb::new(0.85, 0.82, 0.75)), 1.0),
+            Material::plain(Surface::matte(Rgb::new(0.15, 0.3, 0.8)), 1.0),
         ],
         root: Bvh::new(shapes),
         falloff: Falloff::none(),
@@ -83,10 +77,8 @@ fn world() -> World {
 fn bench(c: &mut Criterion) {
     let w = world();
     let mut opts = RenderOptions::new(320, 180);
-    opts.aa = AaOptions {
-        level: 0,
-        threshold: 0.05,
-    };
+    // The default sampling: each pixel the mean of its four corner rays.
+    opts.aa = AaOptions::default();
     opts.threads = 1;
     let mut g = c.benchmark_group("text wall 320x180, shadows, 1 thread");
     g.throughput(Throughput::Elements(320 * 180));

@@ -189,13 +189,6 @@ impl fmt::Display for BuildWarning {
 #[derive(Clone, Debug, PartialEq)]
 #[non_exhaustive]
 pub enum BuildWarningKind {
-    /// A texture type this renderer does not apply (said once per type).
-    TextureNotImplemented {
-        /// The type's name, e.g. `MARBLE`.
-        name: &'static str,
-        /// The type's code.
-        code: u32,
-    },
     /// Polygons of an object that have no area, left out.
     DegeneratePolygons {
         /// How many.
@@ -211,11 +204,6 @@ pub enum BuildWarningKind {
 impl fmt::Display for BuildWarningKind {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            BuildWarningKind::TextureNotImplemented { name, code } => write!(
-                f,
-                "texture {name} (type {code}) is not implemented; its objects keep their plain \
-                 surface"
-            ),
             BuildWarningKind::DegeneratePolygons { count } => {
                 write!(f, "{count} degenerate polygon(s) skipped")
             }
@@ -227,19 +215,17 @@ impl fmt::Display for BuildWarningKind {
 }
 
 impl BuildWarningKind {
-    /// Stable code, e.g. `W0401`.
+    /// Stable code, e.g. `W0402`.
     pub fn code(&self) -> &'static str {
         match self {
-            BuildWarningKind::TextureNotImplemented { .. } => "W0401",
             BuildWarningKind::DegeneratePolygons { .. } => "W0402",
             BuildWarningKind::DegenerateTriangles { .. } => "W0403",
         }
     }
 
-    /// Kebab-case name of the code, e.g. `texture-not-implemented`.
+    /// Kebab-case name of the code, e.g. `degenerate-polygons`.
     pub fn name(&self) -> &'static str {
         match self {
-            BuildWarningKind::TextureNotImplemented { .. } => "texture-not-implemented",
             BuildWarningKind::DegeneratePolygons { .. } => "degenerate-polygons",
             BuildWarningKind::DegenerateTriangles { .. } => "degenerate-triangles",
         }

@@ -414,7 +414,7 @@ mod tests {
     use std::path::Path;
 
     use super::super::{build_world, BuildOptions};
-    use crate::error::{BuildWarningKind, ObjectError};
+    use crate::error::ObjectError;
     use crate::text::{FontLibrary, SearchPaths, TextError};
     use crate::RenderError;
 
