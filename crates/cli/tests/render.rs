@@ -247,18 +247,11 @@ fn text_and_sheet_render_with_a_given_font() {
         .assert_exit(2);
 }
 
-/// Pixels whose colour is not the background (within 2 of its 8-bit value).
-fn object_mask(p: &Path, bg: [f64; 3]) -> (Vec<bool>, image::RgbImage) {
-    let img = image::open(p).unwrap().to_rgb8();
-    let q = |v: f64| ((v * 256.0).round().min(255.0)) as i32;
-    let b = [q(bg[0]), q(bg[1]), q(bg[2])];
-    let m = img
-        .pixels()
-        .map(|px| (0..3).any(|k| (px[k] as i32 - b[k]).abs() > 2))
-        .collect();
-    (m, img)
-}
-
+/// RTrace 8.4.2's own pictures of its `logo` and `demo` scenes (`../shared/rtrace/reference/`,
+/// demo rendered with its textures, `t2`), rendered at the same size with the default options:
+/// nearly every pixel equal within 2/255. Excluded: demo's glass box, whose bottom lies on the
+/// ground, where RTrace's rays pass through the ground and see the sky (a deviation listed in
+/// `crates/render/README.md`).
 #[test]
 fn rtrace_example_scenes_match_the_original_pictures() {
     let what = "render::rtrace_example_scenes_match_the_original_pictures";
@@ -267,52 +260,47 @@ fn rtrace_example_scenes_match_the_original_pictures() {
     };
     let d = Dir::new("rtrace");
     let mut pixels = 0;
-    for name in ["logo", "demo"] {
+    for (name, excluded) in [("logo", None), ("demo", Some((54, 130, 220, 300)))] {
         let out = d.join(format!("{name}.png"));
         d.command()
             .arg("render")
             .arg(sh.join(format!("scenes/{name}.sff")))
-            .args([
-                "-o",
-                s(&out),
-                "--width",
-                "640",
-                "--height",
-                "480",
-                "--aa",
-                "1",
-            ])
+            .args(["-o", s(&out), "--width", "640", "--height", "480"])
             .assert_ok();
-        let bg = [0.196, 0.6, 0.8];
-        let (ours, oi) = object_mask(&out, bg);
-        let (theirs, ti) = object_mask(&sh.join(format!("reference/{name}-640x480.png")), bg);
-        assert_eq!(ours.len(), theirs.len(), "{name}: picture sizes");
-        let differ = ours.iter().zip(&theirs).filter(|(a, b)| a != b).count();
-        let frac = differ as f64 / ours.len() as f64;
-        let mean: f64 = oi
-            .pixels()
-            .zip(ti.pixels())
-            .map(|(a, b)| {
-                (0..3)
-                    .map(|k| (a[k] as f64 - b[k] as f64).abs())
-                    .sum::<f64>()
-                    / 3.0
-            })
-            .sum::<f64>()
-            / ours.len() as f64;
-        println!(
-            "{name}: silhouette mismatch {:.4} ({differ} px), mean colour difference {mean:.2}/255",
-            frac
+        let ours = image::open(&out).expect("ours").to_rgb8();
+        let theirs = image::open(sh.join(format!("reference/{name}-640x480.png")))
+            .expect("reference")
+            .to_rgb8();
+        assert_eq!(
+            ours.dimensions(),
+            theirs.dimensions(),
+            "{name}: picture sizes"
+        );
+        let (mut compared, mut over2, mut over8) = (0usize, 0usize, 0usize);
+        for (x, y, a) in ours.enumerate_pixels() {
+            if let Some((x0, y0, x1, y1)) = excluded {
+                if (x0..x1).contains(&x) && (y0..y1).contains(&y) {
+                    continue;
+                }
+            }
+            let b = theirs.get_pixel(x, y);
+            let diff = (0..3).map(|k| a[k].abs_diff(b[k])).max().unwrap_or(0);
+            compared += 1;
+            over2 += usize::from(diff > 2);
+            over8 += usize::from(diff > 8);
+        }
+        println!("{name}: {compared} pixels compared, {over2} beyond 2/255, {over8} beyond 8/255");
+        assert!(
+            (over2 as f64) < 0.005 * compared as f64,
+            "{name}: {over2} of {compared} pixels beyond 2/255"
         );
         assert!(
-            frac < 0.01,
-            "{name}: {frac} of the pixels differ in object/background"
+            (over8 as f64) < 0.001 * compared as f64,
+            "{name}: {over8} of {compared} pixels beyond 8/255"
         );
-        // Textures are not implemented (demo), so only a loose bound on colour.
-        assert!(mean < 20.0, "{name}: mean colour difference {mean}");
-        pixels += ours.len();
+        pixels += compared;
     }
-    assert_checked(pixels, 2 * 640 * 480, "pixels");
+    assert_checked(pixels, 2 * 640 * 480 - 166 * 170, "pixels");
 }
 
 #[test]
