@@ -212,7 +212,7 @@ pub(crate) fn trace_and_save(
         let b = ProgressBar::new(1);
         b.set_style(
             ProgressStyle::with_template(
-                "{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} tiles, eta {eta}",
+                "{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} bands, eta {eta}",
             )
             .unwrap_or_else(|_| ProgressStyle::default_bar()),
         );

@@ -1,4 +1,4 @@
-//! The driver: splits the image into tiles, traces them on a rayon pool, and assembles the
+//! The driver: splits the image into bands of rows, traces them on a rayon pool, and assembles the
 //! picture. The result does not depend on the number of threads (every sample's value depends
 //! only on its image position).
 
@@ -26,8 +26,10 @@ pub struct RenderOptions {
     pub trace: TraceOptions,
     /// Worker threads; 0 = one per core.
     pub threads: usize,
-    /// Tile edge, pixels.
-    pub tile: u32,
+    /// Height of the bands of rows traced as one task, pixels (each band is the full width:
+    /// the corner rays on a band's last row are traced again by the next band, so taller bands
+    /// trace fewer rays twice).
+    pub band: u32,
     /// How computed colours become the picture's bytes.
     pub encoding: Encoding,
 }
@@ -41,7 +43,7 @@ impl RenderOptions {
             aa: AaOptions::default(),
             trace: TraceOptions::default(),
             threads: 0,
-            tile: 16,
+            band: 32,
             encoding: Encoding::Direct,
         }
     }
@@ -67,7 +69,7 @@ impl RenderStats {
     }
 }
 
-/// Renders a world. `progress(done, total)` is called after each tile (from worker threads).
+/// Renders a world. `progress(done, total)` is called after each band (from worker threads).
 pub fn render(
     world: &World,
     opts: &RenderOptions,
@@ -98,38 +100,30 @@ pub fn render(
         aa: opts.aa,
         focus: gaze,
     };
-    let ts = opts.tile.max(1);
-    let (nx, ny) = (opts.width.div_ceil(ts), opts.height.div_ceil(ts));
-    let total = (nx * ny) as usize;
+    let bh = opts.band.max(1);
+    let total = opts.height.div_ceil(bh) as usize;
     let done = AtomicUsize::new(0);
     let cpu0 = process_cpu_time();
     let start = Instant::now();
-    // Each band of tile rows writes straight into its rows of the picture, encoded: no second
-    // copy of the image is ever held.
+    // Each band of rows writes straight into its rows of the picture, encoded: no second copy of
+    // the image is ever held.
     let mut pic = Picture::new(opts.width, opts.height, opts.encoding);
     let w = opts.width as usize;
     let rays = pool.install(|| {
         pic.bytes_mut()
-            .par_chunks_mut(3 * w * ts as usize)
+            .par_chunks_mut(3 * w * bh as usize)
             .enumerate()
-            .map(|(ty, band)| {
-                let mut rays = RayStats::default();
-                let y0 = ty as u32 * ts;
-                let y1 = (y0 + ts).min(opts.height);
-                for tx in 0..nx {
-                    let x0 = tx * ts;
-                    let x1 = (x0 + ts).min(opts.width);
-                    let mut st = TraceState::new(world);
-                    let px = sampler.tile(x0, y0, x1, y1, &mut st);
-                    let tw = (x1 - x0) as usize;
-                    for (row, line) in px.chunks_exact(tw).enumerate() {
-                        let at = 3 * (row * w + x0 as usize);
-                        opts.encoding.encode_row(line, &mut band[at..at + 3 * tw]);
-                    }
-                    rays.add(&st.stats);
-                    progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+            .map(|(band_index, band)| {
+                let y0 = band_index as u32 * bh;
+                let y1 = (y0 + bh).min(opts.height);
+                let mut st = TraceState::new(world);
+                let px = sampler.tile(0, y0, opts.width, y1, &mut st);
+                for (row, line) in px.chunks_exact(w).enumerate() {
+                    let at = 3 * row * w;
+                    opts.encoding.encode_row(line, &mut band[at..at + 3 * w]);
                 }
-                rays
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
+                st.stats
             })
             .reduce(RayStats::default, |mut a, b| {
                 a.add(&b);
