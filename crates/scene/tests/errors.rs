@@ -31,6 +31,27 @@ fn view_angle_is_a_half_angle() {
 }
 
 #[test]
+fn light_samples_are_limited_as_in_the_original() {
+    // Line 10 holds the light; columns counted by hand: "3 0 60 60 1 1 1 0.5 " is 20 characters.
+    assert_eq!(
+        error_of(&with_line(10, "3 0 60 60 1 1 1 0.5 257")),
+        "scene.sff:10:21: the extended light samples must be in 1..=256, found 257"
+    );
+    // "4 0 60 60 1 1 1 1 0 0 0 1 0 4 " is 30 characters.
+    assert_eq!(
+        error_of(&with_line(10, "4 0 60 60 1 1 1 1 0 0 0 1 0 4 100000")),
+        "scene.sff:10:31: the planar light samples 2 must be in 0..=256, found 100000"
+    );
+    // A planar light with 0 samples along its second vector is a segment, and legal.
+    let (scene, _) = parse_scene(&with_line(10, "4 0 60 60 1 1 1 1 0 0 0 1 0 4 0"), None)
+        .expect("a segment light parses");
+    assert!(matches!(
+        scene.lights[0].kind,
+        LightKind::Planar { samples2: 0, .. }
+    ));
+}
+
+#[test]
 fn unknown_light_type() {
     assert_eq!(
         error_of(&with_line(10, "7 0 60 60 0.9 0.9 0.9")),

@@ -283,14 +283,14 @@ fn read_light(p: &mut Parser, cur: &mut Cursor<'_>) -> Res<Light> {
         },
         3 => LightKind::Extended {
             radius: positive(cur, "extended light radius")?,
-            samples: count(cur, "extended light samples")?,
+            samples: count_in(cur, "extended light samples", 1, MAX_LIGHT_SAMPLES)?,
         },
         _ => LightKind::Planar {
             v1: cur.vec3("planar light vector 1")?,
             v2: cur.vec3("planar light vector 2")?,
-            samples1: count(cur, "planar light samples 1")?,
+            samples1: count_in(cur, "planar light samples 1", 1, MAX_LIGHT_SAMPLES)?,
             // 0 is allowed here: the original then samples a segment along vector 1.
-            samples2: count_from(cur, "planar light samples 2", 0)?,
+            samples2: count_in(cur, "planar light samples 2", 0, MAX_LIGHT_SAMPLES)?,
         },
     };
     p.end_record(cur, &location, "light");
@@ -355,19 +355,17 @@ pub(crate) fn positive(cur: &mut Cursor<'_>, what: &str) -> Res<f64> {
     Ok(v)
 }
 
-/// A count (rounded like the original), at least 1.
-pub(crate) fn count(cur: &mut Cursor<'_>, what: &str) -> Res<u32> {
-    count_from(cur, what, 1)
-}
+/// The largest sample parameter of an extended or planar light (the original's limit).
+pub(crate) const MAX_LIGHT_SAMPLES: i64 = 256;
 
-/// A count of at least `min`.
-pub(crate) fn count_from(cur: &mut Cursor<'_>, what: &str, min: i64) -> Res<u32> {
+/// A count in `min..=max`.
+pub(crate) fn count_in(cur: &mut Cursor<'_>, what: &str, min: i64, max: i64) -> Res<u32> {
     let at = cur.clone_pos();
     let v = cur.integer(&format!("a number for the {what}"))?;
-    if !(min..=u32::MAX as i64).contains(&v) {
+    if !(min..=max).contains(&v) {
         cur.restore(at);
         cur.skip_ws();
-        return Err(cur.error(format!("the {what} must be at least {min}, found {v}")));
+        return Err(cur.error(format!("the {what} must be in {min}..={max}, found {v}")));
     }
     Ok(v as u32)
 }
