@@ -263,10 +263,26 @@ for i in "${!NAMES[@]}"; do
         fi
         continue
     fi
-    keep_args=()
-    [ -n "$KEEP" ] && keep_args=(--keep "$KEEP" $PNG)
+    extra_args=()
+    [ -n "$KEEP" ] && extra_args=(--keep "$KEEP" $PNG)
+    [ $STRICT = 1 ] && extra_args+=(--strict)
+    # Deviation measures: `acne` rectangles need RTrace's picture with I1 (its switch against
+    # invalid self-intersections), `sky` rectangles the scene's background colour (the first
+    # line after `Colors`).
+    case " $devs" in
+        *" acne:"*)
+            # shellcheck disable=SC2086 # RTrace's options are words
+            (cd "$dir" && exec timeout "$TIMEOUT" "$RT_BIN" "w$W" "h$H" O1 V0 $opts I1 "$base" \
+                rt-i1.ppm) >"$dir/rt-i1.log" 2>&1
+            extra_args+=(--ref-i1 "$dir/rt-i1.ppm") ;;
+    esac
+    case " $devs" in
+        *" sky:"*)
+            bg=$(awk 'f && NF { print $1 "," $2 "," $3; exit } /^Colors/ { f = 1 }' "$path")
+            extra_args+=(--background "$bg") ;;
+    esac
     out=$(python3 "$PY" diff "$name" "$mode" "$dir/rt.ppm" "$dir/pt.ppm" --dev "$devs" \
-        ${keep_args[@]+"${keep_args[@]}"})
+        ${extra_args[@]+"${extra_args[@]}"})
     rc=$?
     printf '%s\n' "$out"
     if [ $rc -ne 0 ]; then ERRORS=$((ERRORS + 1))
