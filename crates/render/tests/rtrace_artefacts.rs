@@ -549,7 +549,7 @@ fn the_inside_of_an_open_cylinder_is_shadowed_by_its_own_wall() {
 /// the glyph plane) text: every normal is perpendicular to its face, which we check against
 /// the face itself: two more rays a hundredth of a pixel beside each ray meet the same face,
 /// and the steps between the three hit points lie in the plane the normal defines (RTrace's
-/// cap normal of the oblique text is the extrusion direction, 48° off).
+/// cap normal of the oblique text is the extrusion direction, 38° off).
 #[test]
 fn sheared_and_oblique_text_has_normals_perpendicular_to_its_faces() {
     let (width, height) = (200, 100);
