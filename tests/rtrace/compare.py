@@ -336,7 +336,7 @@ def cmd_diff(args):
             what = "sky-tinted"
         else:
             notes.append(f"{label}: no artefact measure")
-            broken.append(f"#{k + 1} has no kind")
+            broken.append(f"#{k + 1}")
             continue
         bound = max(int(OWN_BOUND * npix), FOOTPRINT[mode])
         why = []
@@ -350,7 +350,7 @@ def cmd_diff(args):
             broken.append(f"#{k + 1}")
     override = None
     if broken and strict:
-        override = "FAIL (deviation " + ", ".join(broken) + " does not hold)"
+        override = "FAIL (deviations not holding: " + ", ".join(broken) + ")"
     row(name, mode, diffs, inside, True, override)
     if rects:
         if broken:
