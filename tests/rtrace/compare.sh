@@ -111,6 +111,9 @@ prismtext_flags() {
             j1) echo --jitter ;;
             z0) ;;
             z1) echo --texture-normals ;;
+            v0) ;;
+            v1) echo --stereo; echo left ;;
+            v2) echo --stereo; echo right ;;
             *)
                 [ -n "$value" ] || { echo "RTrace option '$tok' has no value" >&2; return 1; }
                 case $letter in
@@ -125,7 +128,7 @@ prismtext_flags() {
                     F) echo --focal-distance; echo "$value" ;;
                     d) echo --ambient-levels; echo "$value" ;;
                     D) echo --ambient-rays; echo "$value" ;;
-                    T) echo --ambient-cache; echo "$value" ;;
+                    E) echo --eye-separation; echo "$value" ;;
                     *) echo "no prismtext flag for RTrace option '$tok'" >&2; return 1 ;;
                 esac ;;
         esac

@@ -38,4 +38,4 @@ pub use camera::Camera;
 pub use error::{BuildWarning, BuildWarningKind, ObjectError, RenderError};
 pub use picture::Picture;
 pub use render::{process_cpu_time, render, RenderOptions, RenderStats};
-pub use world::World;
+pub use world::{StereoEye, World};

@@ -29,7 +29,53 @@ pub struct World {
     pub falloff: Falloff,
 }
 
+/// Which eye of a stereo pair a picture is for (RTrace's `v1`, `v2`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StereoEye {
+    /// The left eye: moved by half the separation to the left.
+    Left,
+    /// The right eye.
+    Right,
+}
+
 impl World {
+    /// Turns the camera into one eye of a stereo pair, as RTrace does: the eye moves by half the
+    /// separation along the picture's horizontal axis and turns toward the look point (the
+    /// cameras toe in), and the gaze distance of the fall-off is the moved eye's. A negative
+    /// `separation` is a fraction of the gaze distance. `view` is the scene's view.
+    pub fn set_stereo(
+        &mut self,
+        view: &prismtext_scene::View,
+        eye: StereoEye,
+        separation: f64,
+    ) -> Result<(), crate::RenderError> {
+        let gaze = view.look - view.eye;
+        let s = if separation < 0.0 {
+            -separation * gaze.length()
+        } else {
+            separation
+        };
+        let right = gaze.cross(view.up).normalize_or_zero();
+        let k = match eye {
+            StereoEye::Left => -0.5 * s,
+            StereoEye::Right => 0.5 * s,
+        };
+        let moved = view.eye + right * k;
+        self.camera = Camera::new(
+            moved,
+            view.look,
+            view.up,
+            view.half_angle_x_deg,
+            view.half_angle_y_deg,
+        )
+        .ok_or(crate::RenderError::View {
+            file: None,
+            reason: "the stereo eye equals the look point or sees along the up vector",
+        })?;
+        self.falloff = Falloff::rtrace((view.look - moved).length());
+        Ok(())
+    }
+
     /// Number of leaf primitives (each glyph counts as one).
     pub fn primitive_count(&self) -> usize {
         self.root.leaf_count()

@@ -6,6 +6,7 @@ use std::process::ExitCode;
 use prismtext_render::build::{build_world, BackFaces, BuildOptions};
 use prismtext_render::picture::Encoding;
 use prismtext_render::text::{FontLibrary, SearchPaths};
+use prismtext_render::StereoEye;
 
 use prismtext_render::integrator::ShadingModel;
 
@@ -44,8 +45,30 @@ pub struct Args {
     /// space by 0.5 plus SPACING (RTrace does not read the metrics).
     #[arg(long)]
     pub font_metrics: bool,
+    /// Render one eye of a stereo pair [RTrace v]: the eye moves half of --eye-separation
+    /// sideways and turns toward the look point.
+    #[arg(long, value_enum, value_name = "EYE", requires = "eye_separation")]
+    pub stereo: Option<StereoArg>,
+    /// Distance between the two eyes of --stereo, world units; negative: a fraction of the
+    /// eye–look distance [RTrace E].
+    #[arg(
+        long,
+        value_name = "E",
+        allow_negative_numbers = true,
+        requires = "stereo"
+    )]
+    pub eye_separation: Option<f64>,
     #[command(flatten)]
     pub common: CommonArgs,
+}
+
+/// `--stereo` values.
+#[derive(clap::ValueEnum, Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StereoArg {
+    /// RTrace v1.
+    Left,
+    /// RTrace v2.
+    Right,
 }
 
 /// Runs the subcommand.
@@ -71,7 +94,13 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         font_metrics: args.font_metrics,
         ..Default::default()
     };
-    let (world, report) = match build_world(&scene, &mut fonts, &opts) {
+    if let Some(e) = args.eye_separation {
+        if !e.is_finite() || e == 0.0 {
+            eprintln!("error: --eye-separation must be a non-zero number, not {e}");
+            return Ok(ExitCode::from(2));
+        }
+    }
+    let (mut world, report) = match build_world(&scene, &mut fonts, &opts) {
         Ok(w) => w,
         Err(e) => {
             eprintln!("error: {:#}", anyhow::Error::from(e));
@@ -80,6 +109,20 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     };
     for w in &report.warnings {
         eprintln!("{w}");
+    }
+    if let (Some(eye), Some(sep)) = (args.stereo, args.eye_separation) {
+        let eye = match eye {
+            StereoArg::Left => StereoEye::Left,
+            StereoArg::Right => StereoEye::Right,
+        };
+        if let Err(e) = world.set_stereo(&scene.view, eye, sep) {
+            eprintln!(
+                "error: {}: {:#}",
+                args.scene.display(),
+                anyhow::Error::from(e)
+            );
+            return Ok(ExitCode::from(1));
+        }
     }
     if args.stats {
         let geometry = world.geometry_bytes();
