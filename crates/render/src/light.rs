@@ -291,6 +291,16 @@ impl Light {
     }
 }
 
+/// Where sample `i` of an area light's row of `1/k` cells lies along the row, as a fraction of
+/// the row's length from its centre: `(i + jitter)·k − ½` (RTrace's `extended_light_brightness`
+/// and `planar_light_brightness`). `jitter` is RTrace's `JITTER`, uniform in `[−½, ½)`, so
+/// sample `i` stays within half a cell of the grid point `i·k − ½`, and the grid points
+/// `i = 0..=1/k` run from −½ to +½: the samples are centred on the light's position.
+#[inline]
+pub fn cell_offset(i: u32, k: f64, jitter: f64) -> f64 {
+    (f64::from(i) + jitter) * k - 0.5
+}
+
 /// The frame of an extended light's sample square facing a point: two unit vectors
 /// perpendicular to `l` (unit, from the point to the light's centre) and to each other.
 #[inline]
@@ -346,6 +356,48 @@ mod tests {
             },
         );
         assert_eq!(planar.sampling(0.1, &f), Sampling::Grid { n_u: 7, n_v: 0 });
+    }
+
+    /// Area-light samples (spec §5.5): u = ((i + r − ½)/n − ½)·D for a uniform r, i.e. within
+    /// half a cell of the grid points i/n − ½, which span [−½, ½] symmetrically about the
+    /// light's position (checked against the formula and by brute force over the jitter).
+    #[test]
+    fn area_light_samples_are_centred_on_the_light() {
+        for n in 2..=9u32 {
+            let k = 1.0 / f64::from(n);
+            let mut grid_sum = 0.0;
+            for i in 0..=n {
+                let centre = f64::from(i) / f64::from(n) - 0.5;
+                grid_sum += cell_offset(i, k, 0.0);
+                assert!((cell_offset(i, k, 0.0) - centre).abs() < 1e-12);
+                // The spec's formula with r = j/16, j = 0..16.
+                for j in 0..=16 {
+                    let r = f64::from(j) / 16.0;
+                    let spec = (f64::from(i) + r - 0.5) / f64::from(n) - 0.5;
+                    let got = cell_offset(i, k, r - 0.5);
+                    assert!(
+                        (got - spec).abs() < 1e-12,
+                        "n {n} i {i} r {r}: {got} vs {spec}"
+                    );
+                    assert!((got - centre).abs() <= 0.5 * k + 1e-12);
+                }
+            }
+            assert!(
+                grid_sum.abs() < 1e-12,
+                "n {n}: grid not centred ({grid_sum})"
+            );
+            // Brute force: the mean position over a fine uniform jitter is the light's centre.
+            let m = 1000;
+            let mut mean = 0.0;
+            for i in 0..=n {
+                for j in 0..m {
+                    let r = (f64::from(j) + 0.5) / f64::from(m);
+                    mean += cell_offset(i, k, r - 0.5);
+                }
+            }
+            mean /= f64::from((n + 1) * m);
+            assert!(mean.abs() < 1e-9, "n {n}: mean sample {mean}");
+        }
     }
 
     /// Spot intensity (spec §5.2), with the direction from the light to the point.

@@ -106,9 +106,9 @@ impl<'w> TileSampler<'_, 'w> {
             let v = (1.0 - u * u).sqrt() * (2.0 * unit_f64(hash64(h ^ 0x6c66)) - 1.0);
             ray = self.cam.lens_ray(&ray, u, v, self.aa.aperture, self.focus);
         }
-        // Seeds only drive the jitter of area lights: without them, no hashing per sample.
-        let seed = if self.integrator.uses_seeds() { h } else { 0 };
-        self.integrator.trace_primary(&ray, seed, st)
+        // The position's hash seeds every random choice below the eye ray (area-light jitter,
+        // distributed ambient rays); it is computed anyway, so every sample gets it.
+        self.integrator.trace_primary(&ray, h, st)
     }
 
     /// Renders the pixels `[x0, x1) × [y0, y1)`, row-major.
@@ -200,6 +200,86 @@ impl<'w> TileSampler<'_, 'w> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::accel::Bvh;
+    use crate::integrator::TraceOptions;
+    use crate::light::Falloff;
+    use crate::material::{Material, Surface};
+    use crate::shape::{MaterialId, Polygon, Shape};
+    use crate::texture::TextureTables;
+    use crate::World;
+    use glam::DVec3;
+
+    /// A white diffuse floor (y = 0) under a wide emitting ceiling (y = 1), seen from between
+    /// them, with no lights: with distributed ambient (`d1`) each floor point is the mean of
+    /// its diffuse rays' cos θ (the ceiling's emission C·(−V·N)), whose expectation over the
+    /// cosine distribution is ∫cos θ · 2 cos θ sin θ dθ = 2/3.
+    fn ambient_world() -> World {
+        let quad = |y: f64, r: f64, m: u32| -> Box<dyn Shape> {
+            Box::new(
+                Polygon::new(
+                    &[
+                        DVec3::new(-r, y, -r),
+                        DVec3::new(-r, y, r),
+                        DVec3::new(r, y, r),
+                        DVec3::new(r, y, -r),
+                    ],
+                    MaterialId(m),
+                )
+                .expect("quad"),
+            )
+        };
+        let white = Surface::type1(Rgb::ONE, Rgb::ONE, Rgb::ZERO, 3.0, 0.0, Rgb::ZERO);
+        let mut glow = white;
+        glow.emitter = true;
+        World {
+            camera: Camera::new(DVec3::new(0.0, 0.5, 0.0), DVec3::ZERO, DVec3::Z, 20.0, 20.0)
+                .expect("camera"),
+            background: Rgb::ZERO,
+            ambient: Rgb::ZERO,
+            lights: Vec::new(),
+            materials: vec![Material::plain(white, 1.0), Material::plain(glow, 1.0)],
+            root: Bvh::new(vec![quad(0.0, 20.0, 0), quad(1.0, 1e4, 1)]),
+            falloff: Falloff::none(),
+            surfaces: Vec::new(),
+            texture_tables: TextureTables::rtrace(0),
+        }
+    }
+
+    /// Every eye sample draws its own distributed-ambient rays (its seed is its image
+    /// position's hash, also without area lights): pixels scatter about the expectation 2/3
+    /// instead of all repeating one set of directions, and their mean converges to it.
+    #[test]
+    fn distributed_ambient_rays_differ_per_sample() {
+        let world = ambient_world();
+        let opts = TraceOptions {
+            ambient_levels: 1,
+            ambient_rays: 16,
+            ..Default::default()
+        };
+        let integrator = Integrator::new(&world, opts, 1.0);
+        let sampler = TileSampler {
+            cam: &world.camera,
+            integrator: &integrator,
+            width: 16,
+            height: 16,
+            aa: AaOptions::default(),
+            focus: 0.5,
+        };
+        let mut st = TraceState::new(&world);
+        let px = sampler.tile(0, 0, 16, 16, &mut st);
+        let vals: Vec<f64> = px.iter().map(|c| c.x).collect();
+        let n = vals.len() as f64;
+        let mean = vals.iter().sum::<f64>() / n;
+        let sd = (vals.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / n).sqrt();
+        // 289 corner samples of 16 rays, each ray's cos θ with variance 1/2 − 4/9 = 1/18: the
+        // mean's standard error is about 0.0035, a pixel's spread about 0.03.
+        assert!((mean - 2.0 / 3.0).abs() < 0.02, "mean {mean}");
+        assert!(
+            sd > 0.01,
+            "pixels do not scatter (sd {sd}): one seed for every sample?"
+        );
+        assert!(px.iter().all(|c| c.x == c.y && c.y == c.z));
+    }
 
     /// RTrace's test: a Euclidean RGB distance above √3·A (spec §2.7).
     #[test]

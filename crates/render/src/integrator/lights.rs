@@ -7,7 +7,7 @@ use glam::DVec3;
 use super::{Integrator, LightMode, ShadePoint, ADAPTIVE_MIN_SAMPLES, PROBES};
 use crate::geometry::{robust, Ray};
 use crate::integrator::TraceState;
-use crate::light::{square_frame, Light, LightKind, Sampling, SphereSpiral};
+use crate::light::{cell_offset, square_frame, Light, LightKind, Sampling, SphereSpiral};
 use crate::material::Rgb;
 use crate::random::{point_hash, unit_f64};
 use crate::shading::{any_above, EPSILON};
@@ -30,14 +30,16 @@ impl<'w> Integrator<'w> {
     ) -> Rgb {
         let light = &self.world.lights[li];
         let to = l * dist;
-        // The jitter of sample (i, j): one hash of the point's sample seed, level and light.
+        // The jitter of sample (i, j), RTrace's `JITTER` (a uniform number minus ½, so a
+        // sample stays within half a cell of its grid point): one hash of the point's sample
+        // seed, level and light.
         let jitter = |i: u32, j: u32| -> f64 {
             unit_f64(point_hash(
                 at.seed,
                 at.level,
                 li,
                 (u64::from(i) << 32) | u64::from(j),
-            ))
+            )) - 0.5
         };
         match self.sampling[li] {
             Sampling::Point => self.point_brightness(at, li, light, l, dist, st),
@@ -52,13 +54,13 @@ impl<'w> Integrator<'w> {
                 let k = 1.0 / f64::from(n);
                 let mut sum = Rgb::ZERO;
                 for i in 0..=n {
-                    let u = ((f64::from(i) + jitter(i, u32::MAX)) * k - 0.5) * d;
+                    let u = cell_offset(i, k, jitter(i, u32::MAX)) * d;
                     let lu = to + u_axis * u;
                     for j in 0..=n {
                         if (i == 0 || i == n) && (j == 0 || j == n) {
                             continue;
                         }
-                        let v = ((f64::from(j) + jitter(i, j)) * k - 0.5) * d;
+                        let v = cell_offset(j, k, jitter(i, j)) * d;
                         let dir = (lu + v_axis * v).normalize();
                         sum += self.point_brightness(at, li, light, dir, dist, st);
                     }
@@ -78,7 +80,7 @@ impl<'w> Integrator<'w> {
                 let k1 = 1.0 / f64::from(n_u.max(1));
                 let mut sum = Rgb::ZERO;
                 for i in 0..=n_u {
-                    let u = f64::from(i) * k1 + jitter(i, u32::MAX) * k1 - 0.5;
+                    let u = cell_offset(i, k1, jitter(i, u32::MAX));
                     let lu = to + eu * u;
                     if n_v == 0 {
                         sum += self.point_brightness(at, li, light, lu.normalize(), dist, st);
@@ -86,7 +88,7 @@ impl<'w> Integrator<'w> {
                     }
                     let k2 = 1.0 / f64::from(n_v);
                     for j in 0..=n_v {
-                        let v = f64::from(j) * k2 + jitter(i, j) * k2 - 0.5;
+                        let v = cell_offset(j, k2, jitter(i, j));
                         let dir = (lu + ev * v).normalize();
                         sum += self.point_brightness(at, li, light, dir, dist, st);
                     }
@@ -146,6 +148,12 @@ impl<'w> Integrator<'w> {
 
     /// `b` reduced by the transmission of every object the ray crosses before `t_max`, once
     /// per object; zero once no channel exceeds the shading threshold.
+    ///
+    /// RTrace's light cache (spec §5.6) is deliberately not replayed: there, a translucent
+    /// sphere, box or cone that attenuated the previous shadow ray of the same light and level
+    /// (in RTrace's serpentine pixel order) is tested first and then met again by the scene
+    /// walk, so it attenuates twice (Kt² instead of Kt). Which points get Kt² depends on the
+    /// order the picture is traced in, which a parallel renderer must not depend on.
     fn translucent(&self, ray: &Ray, t_max: f64, mut b: Rgb) -> Rgb {
         let mut hits: Vec<Hit<'_>> = Vec::new();
         self.world.root.intersect_all(ray, 0.0, t_max, &mut hits);
