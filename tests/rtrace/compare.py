@@ -29,6 +29,13 @@ prismtext's, inside the rectangle, and printed on the deviation rows):
         is the reference: RTrace's count is the pixels its default picture changes by more
         than 8/255 against its I1 picture, prismtext's count the pixels by which prismtext's
         picture differs from RTrace's I1 picture by more than 8/255 (in the entry's mode).
+  lit   light RTrace lets through an occluder it skips (the inside of an open cone: RTrace
+        takes cones as convex, so their own shadow rays skip them, 9.3): RTrace's count is the
+        pixels where its picture is brighter than prismtext's by more than 8/255 in some
+        channel, prismtext's the pixels where prismtext's is brighter than RTrace's: the
+        artefact only ever adds light.
+  dark  light RTrace takes away twice (its light cache counts a transparent occluder a second
+        time in light modes 1 and 2, 5.6): the same with darker for brighter.
   sky   the background seen through a surface that should hide it (rays leaving a glass
         object through a face lying on the ground pass the ground, 9.7): pixels whose colour
         is s x Bg within 8/255 in every channel (any s, largest channel at least 24/255), not
@@ -114,7 +121,7 @@ def write_png(path, w, h, pixels):
         f.write(png)
 
 
-KINDS = ("acne", "sky")
+KINDS = ("acne", "sky", "lit", "dark")
 ARTEFACT_TOL = 8  # a pixel is changed beyond 8/255 (the goal's threshold)
 OWN_BOUND = 0.005  # prismtext's artefact count may be at most 0.5% of a rectangle's pixels
 # ... or one sample's footprint: a corner ray is shared by 4 pixels (RTrace's p0 and prismtext's
@@ -193,6 +200,32 @@ def acne_counts(w, rect, diffs_rt, diffs_pt):
     pix = [y * w + x for x, y in rect_pixels(rect)]
     return (sum(1 for p in pix if diffs_rt[p] > ARTEFACT_TOL),
             sum(1 for p in pix if diffs_pt[p] > ARTEFACT_TOL))
+
+
+def signed_counts(w, h, rect, a, b, mode, sign):
+    """(RTrace, prismtext) pixels of the rectangle where RTrace's picture is brighter (sign
+    +1) or darker (sign -1) than prismtext's in some channel by more than 8/255, and where
+    prismtext's is, the other way round (block4: 4x4-block means)."""
+    n = 1 if mode == "exact" else 4
+    c_rt = c_pt = 0
+    for x, y in rect_pixels(rect):
+        bx, by = x - x % n, y - y % n
+        sa = [0, 0, 0]
+        sb = [0, 0, 0]
+        k = 0
+        for yy in range(by, min(by + n, h)):
+            for xx in range(bx, min(bx + n, w)):
+                i = 3 * (yy * w + xx)
+                for c in range(3):
+                    sa[c] += a[i + c]
+                    sb[c] += b[i + c]
+                k += 1
+        d = [sign * (sa[c] - sb[c]) / k for c in range(3)]
+        if max(d) > ARTEFACT_TOL:
+            c_rt += 1
+        if -min(d) > ARTEFACT_TOL:
+            c_pt += 1
+    return c_rt, c_pt
 
 
 def sky_counts(w, h, rect, pictures, bg):
@@ -334,6 +367,12 @@ def cmd_diff(args):
         elif kind == "sky":
             c_rt, c_pt = sky_counts(w, h, rect, (a, b), bg)
             what = "sky-tinted"
+        elif kind == "lit":
+            c_rt, c_pt = signed_counts(w, h, rect, a, b, mode, 1)
+            what = "pixels brighter than the other picture's"
+        elif kind == "dark":
+            c_rt, c_pt = signed_counts(w, h, rect, a, b, mode, -1)
+            what = "pixels darker than the other picture's"
         else:
             notes.append(f"{label}: no artefact measure")
             broken.append(f"#{k + 1}")
