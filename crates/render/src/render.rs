@@ -99,6 +99,7 @@ pub fn render(
         height: opts.height,
         aa: opts.aa,
         focus: gaze,
+        random: opts.aa.jitter || opts.aa.aperture > 1e-12 || integrator.uses_seeds(),
     };
     let bh = opts.band.max(1);
     let total = opts.height.div_ceil(bh) as usize;

@@ -83,6 +83,9 @@ pub(crate) struct TileSampler<'a, 'w> {
     pub aa: AaOptions,
     /// Focal distance of the lens (world units).
     pub focus: f64,
+    /// Some sample takes random numbers: jitter, a lens, or the integrator's
+    /// ([`Integrator::uses_seeds`]).
+    pub random: bool,
 }
 
 impl<'w> TileSampler<'_, 'w> {
@@ -90,6 +93,12 @@ impl<'w> TileSampler<'_, 'w> {
     /// to `±delta/2` when jitter is on.
     #[inline]
     fn sample(&self, x: f64, y: f64, delta: f64, st: &mut TraceState<'w>) -> Rgb {
+        // The position's hash seeds every random choice of the sample (jitter, lens, area-light
+        // jitter, distributed ambient rays); a picture without any needs none.
+        if !self.random {
+            let ray = self.cam.ray(x, y, self.width, self.height);
+            return self.integrator.trace_primary(&ray, 0, st);
+        }
         let h = hash64(x.to_bits() ^ hash64(y.to_bits()));
         let (jx, jy) = if self.aa.jitter {
             (
@@ -106,8 +115,6 @@ impl<'w> TileSampler<'_, 'w> {
             let v = (1.0 - u * u).sqrt() * (2.0 * unit_f64(hash64(h ^ 0x6c66)) - 1.0);
             ray = self.cam.lens_ray(&ray, u, v, self.aa.aperture, self.focus);
         }
-        // The position's hash seeds every random choice below the eye ray (area-light jitter,
-        // distributed ambient rays); it is computed anyway, so every sample gets it.
         self.integrator.trace_primary(&ray, h, st)
     }
 

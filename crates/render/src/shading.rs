@@ -14,7 +14,8 @@ pub const EPSILON: f64 = 1e-12;
 /// Whether some channel of `c` exceeds `t` (RTrace's `COLOR_BIG`).
 #[inline]
 pub fn any_above(c: Rgb, t: f64) -> bool {
-    c.x > t || c.y > t || c.z > t
+    // (One comparison: the chained `||` cost 50 instructions per hit on the benchmark.)
+    c.max_element() > t
 }
 
 /// Mirror `d` about the plane of unit normal `n`.
@@ -97,29 +98,33 @@ pub fn boost(c: f64, incidence: f64) -> (f64, f64) {
 /// What shading a hit needs of its surface under one model: the per-model factors of
 /// section 4.2 of the spec, from the (textured) surface and its raw coefficients.
 #[derive(Clone, Copy, Debug)]
-pub struct Shader {
+pub struct Shader<'s> {
     model: ShadingModel,
-    surface: Surface,
+    surface: &'s Surface,
     /// Raw specular coefficient (increased by total internal reflection).
     pub ks_raw: Rgb,
     /// Incidence factor of the hit (Strauss).
     incidence: f64,
 }
 
-impl Shader {
-    /// A shader for a textured surface copy hit at `c_i = −V·N₀`.
-    pub fn new(model: ShadingModel, surface: Surface, c_i: f64) -> Self {
+impl<'s> Shader<'s> {
+    /// A shader for the (textured) surface hit at `c_i = −V·N₀`.
+    pub fn new(model: ShadingModel, surface: &'s Surface, c_i: f64) -> Self {
+        // The incidence factor (an arc cosine) only matters to Strauss's specular and
+        // transmitted terms.
+        let needs_incidence = model == ShadingModel::Strauss
+            && (any_above(surface.specular, EPSILON) || any_above(surface.transmission, EPSILON));
         Shader {
             model,
             surface,
             ks_raw: surface.specular,
-            incidence: incidence(c_i),
+            incidence: if needs_incidence { incidence(c_i) } else { 0.0 },
         }
     }
 
     /// The surface being shaded.
     pub fn surface(&self) -> &Surface {
-        &self.surface
+        self.surface
     }
 
     /// Total internal reflection: the transmitted weight goes to the mirror.
@@ -134,7 +139,7 @@ impl Shader {
     }
 
     fn tint(&self) -> Rgb {
-        let s = &self.surface;
+        let s = self.surface;
         s.color * (Rgb::ONE - s.metal) + s.metal
     }
 
@@ -143,7 +148,7 @@ impl Shader {
         let (b, f) = boost(c, self.incidence);
         let ks = self.ks_raw;
         let spec = (ks + (ks + 0.1) * b).min(Rgb::ONE);
-        let s = &self.surface;
+        let s = self.surface;
         let tint = Rgb::ONE + s.metal * (1.0 - f) * (s.color - Rgb::ONE);
         (spec, tint)
     }
@@ -161,7 +166,7 @@ impl Shader {
 
     /// The weight of the refracted ray `t` (unit) of unit ray `v` at normal `n`.
     pub fn refraction_weight(&self, v: DVec3, n: DVec3, t: DVec3) -> Rgb {
-        let s = &self.surface;
+        let s = self.surface;
         match self.model {
             ShadingModel::Phong => s.transmission * s.color,
             ShadingModel::Strauss => {
@@ -186,7 +191,7 @@ impl Shader {
     /// multiplies.
     #[inline]
     pub fn diffuse(&self, c: f64) -> (Rgb, Rgb) {
-        let s = &self.surface;
+        let s = self.surface;
         let kd = s.diffuse * s.color * s.diffuse_factor;
         match self.model {
             ShadingModel::Phong => (s.diffuse_factor * c, kd),
@@ -251,8 +256,8 @@ mod tests {
             0.5,
             Rgb::ZERO,
         );
-        let p = Shader::new(ShadingModel::Phong, s, 1.0);
-        let st = Shader::new(ShadingModel::Strauss, s, 1.0);
+        let p = Shader::new(ShadingModel::Phong, &s, 1.0);
+        let st = Shader::new(ShadingModel::Strauss, &s, 1.0);
         let a = p.mirror_weight(DVec3::Z, DVec3::Z);
         let b = st.mirror_weight(DVec3::Z, DVec3::Z);
         assert!((a - b).abs().max_element() < 1e-12, "{a} {b}");

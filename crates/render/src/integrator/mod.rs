@@ -13,7 +13,7 @@ use glam::DVec3;
 use crate::accel::{Buffers, SceneAccel};
 use crate::geometry::{robust, Ray};
 use crate::light::{Falloff, Sampling, SphereSpiral};
-use crate::material::Rgb;
+use crate::material::{Rgb, Surface};
 use crate::shading::{self, any_above, Shader, EPSILON};
 use crate::shape::Shape;
 use crate::texture::{self, TexturePoint};
@@ -41,7 +41,8 @@ pub struct Integrator<'w> {
     modifies_normal: Vec<bool>,
     /// The world's geometry, with the buffers the options ask for.
     accel: SceneAccel<'w>,
-    /// Some light is sampled at random points (see [`Integrator::uses_seeds`]).
+    /// Some light is sampled at random points, or ambient light by random rays (see
+    /// [`Integrator::uses_seeds`]).
     uses_seeds: bool,
     /// The sample spiral of the spiral lights.
     spiral: SphereSpiral,
@@ -89,7 +90,8 @@ impl<'w> Integrator<'w> {
             world,
             opts,
             falloff,
-            uses_seeds: sampling.iter().any(|s| *s != Sampling::Point),
+            uses_seeds: sampling.iter().any(|s| *s != Sampling::Point)
+                || (opts.ambient_levels > 0 && opts.ambient_rays > 0),
             sampling,
             modifies_normal: world
                 .materials
@@ -180,7 +182,17 @@ impl<'w> Integrator<'w> {
         // The mirror direction and the orientation come from the raw normal.
         let n0 = s.ns;
         let mut k = -2.0 * v.dot(n0);
-        let mut r = (v + n0 * k).normalize();
+        // (The mirror direction costs a square root: only surfaces with a mirror or a refraction
+        // need it, for highlights, reflections and total internal reflection.)
+        let specular_or_clear = any_above(mat.surface.specular, 0.0)
+            || any_above(mat.surface.transmission, 0.0)
+            || !mat.textures.is_empty()
+            || matches!(hit.local, crate::shape::LocalHit::Barycentric { .. });
+        let mut r = if specular_or_clear {
+            (v + n0 * k).normalize()
+        } else {
+            DVec3::ZERO
+        };
         let flip = match opts.normal_mode {
             NormalMode::FaceRay => k < 0.0,
             NormalMode::InsideOnly => k < 0.0 && inside,
@@ -188,32 +200,39 @@ impl<'w> Integrator<'w> {
         let n_o = if flip { -n0 } else { n0 };
         let mut n = n_o;
         let mut p = s.p;
-        let mut surface = match (hit.leaf.vertex_materials(), hit.local) {
-            (Some(ms), crate::shape::LocalHit::Barycentric { u, v }) => {
+        // The hit's surface, copied only where the hit changes it (blended vertex surfaces,
+        // textures): the copy is 200 bytes.
+        let blended;
+        let mut surface: &Surface = &mat.surface;
+        if let crate::shape::LocalHit::Barycentric { u, v } = hit.local {
+            if let Some(ms) = hit.leaf.vertex_materials() {
                 let get = |m: crate::shape::MaterialId| {
                     world
                         .materials
                         .get(m.0 as usize)
                         .map_or(mat.surface, |x| x.surface)
                 };
-                crate::material::Surface::blend(
+                blended = Surface::blend(
                     [&get(ms[0]), &get(ms[1]), &get(ms[2])],
                     [1.0 - u - v, u, v],
-                )
+                );
+                surface = &blended;
             }
-            _ => mat.surface,
-        };
+        }
         let textured = opts.textures && !mat.textures.is_empty();
         let check_normals = textured && opts.texture_normals && self.modifies_normal[mid];
+        let mut textured_copy;
         if textured {
+            textured_copy = *surface;
             let mut at = TexturePoint { q: p, p, n };
             texture::apply(
                 &mat.textures,
                 &world.texture_tables,
                 &world.surfaces,
                 &mut at,
-                &mut surface,
+                &mut textured_copy,
             );
+            surface = &textured_copy;
             p = at.p;
             n = at.n;
             if check_normals {
@@ -331,17 +350,20 @@ impl<'w> Integrator<'w> {
             }
             let b = self.brightness(&at, li, l, dist, st);
             let (dfac, kd) = sh.diffuse(diffuse);
-            let spec = sh.highlight(diffuse);
-            for ch in 0..3 {
-                if b[ch] > EPSILON {
-                    if dfac[ch] > EPSILON {
-                        color[ch] += dfac[ch] * b[ch] * kd[ch];
-                    }
-                    if h > EPSILON {
-                        color[ch] += h * b[ch] * spec[ch];
-                    }
-                }
+            // (The Strauss highlight's factors cost an arc cosine: only for a highlight.)
+            let spec = if h > EPSILON {
+                sh.highlight(diffuse)
+            } else {
+                Rgb::ZERO
+            };
+            // Per channel, as RTrace adds them: only where the light's brightness is positive,
+            // the diffuse term where its factor is, the highlight where there is one.
+            let eps = Rgb::splat(EPSILON);
+            let mut term = Rgb::select(dfac.cmpgt(eps), dfac * kd, Rgb::ZERO);
+            if h > EPSILON {
+                term += spec * h;
             }
+            color += Rgb::select(b.cmpgt(eps), term * b, Rgb::ZERO);
         }
         color
     }
