@@ -206,7 +206,15 @@ impl<'w> Integrator<'w> {
         let textured = opts.textures && !mat.textures.is_empty();
         let check_normals = textured && opts.texture_normals && self.modifies_normal[mid];
         if textured {
-            let mut at = TexturePoint { q: p, p, n };
+            // Textures see the point where the ray meets the surface (RTrace's P = origin +
+            // t·V), not the leaf's refined point: at a texture's discontinuity (a checker cell
+            // boundary at an integer coordinate) the refinement's rounding would pick cells
+            // at random along a line the ray computation hits exactly.
+            let mut at = TexturePoint {
+                q: ray.at(hit.t),
+                p,
+                n,
+            };
             texture::apply(
                 &mat.textures,
                 &world.texture_tables,
