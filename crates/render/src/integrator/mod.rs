@@ -39,6 +39,9 @@ pub struct Integrator<'w> {
     sampling: Vec<Sampling>,
     /// Per material: whether one of its textures perturbs normals.
     modifies_normal: Vec<bool>,
+    /// Per material without mirror, transmission or textures (a matte surface): what its
+    /// diffuse term is per light, for the short path of [`Integrator::shade`].
+    matte: Vec<Option<Matte>>,
     /// The world's geometry, with the buffers the options ask for.
     accel: SceneAccel<'w>,
     /// Some light is sampled at random points, or ambient light by random rays (see
@@ -46,6 +49,40 @@ pub struct Integrator<'w> {
     uses_seeds: bool,
     /// The sample spiral of the spiral lights.
     spiral: SphereSpiral,
+}
+
+/// The shading of a matte surface (no mirror, no transmission, no textures, not an emitter),
+/// which most hits of text scenes are: the terms of the general path that do not vanish,
+/// computed once per material.
+#[derive(Clone, Copy, Debug)]
+struct Matte {
+    /// `A·Kd·C`.
+    ambient: Rgb,
+    /// `Kd·C·dfac`, the diffuse coefficient of a light.
+    kd: Rgb,
+    /// The diffuse factor's extra power: `dfac` (Phong-like model), 1 (Strauss).
+    factor: Rgb,
+    /// `Kd` has a channel above ε (else no light adds anything).
+    diffuse: bool,
+}
+
+impl Matte {
+    fn of(m: &crate::material::Material, model: ShadingModel, ambient: Rgb) -> Option<Self> {
+        let s = &m.surface;
+        let matte = !any_above(s.specular, EPSILON)
+            && !any_above(s.transmission, EPSILON)
+            && m.textures.is_empty()
+            && !s.emitter;
+        matte.then(|| Matte {
+            ambient: ambient * s.diffuse * s.color,
+            kd: s.diffuse * s.color * s.diffuse_factor,
+            factor: match model {
+                ShadingModel::Phong => s.diffuse_factor,
+                ShadingModel::Strauss => Rgb::ONE,
+            },
+            diffuse: any_above(s.diffuse, EPSILON),
+        })
+    }
 }
 
 /// A surface point being shaded, with what every light needs.
@@ -98,6 +135,11 @@ impl<'w> Integrator<'w> {
                 .iter()
                 .map(|m| m.textures.iter().any(|t| t.modifies_normal()))
                 .collect(),
+            matte: world
+                .materials
+                .iter()
+                .map(|m| Matte::of(m, opts.model, world.ambient))
+                .collect(),
             accel: SceneAccel::new(&world.root, world.camera.eye(), &world.lights, buffers),
             spiral: SphereSpiral::new(&world.lights),
         }
@@ -135,6 +177,67 @@ impl<'w> Integrator<'w> {
         let len = ray.dir.length();
         let c = self.shade(ray, &hit, len, level, weight, inside, seed, st);
         c * self.falloff.factor(hit.t * len)
+    }
+
+    /// The general path of [`Integrator::shade`] reduced to what a matte surface keeps: the
+    /// ambient term and each light's diffuse term (the same values, in the same order).
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn shade_matte(
+        &self,
+        m: &Matte,
+        s: &crate::shape::SurfacePoint,
+        hit: &crate::shape::Hit<'w>,
+        n0: DVec3,
+        v: DVec3,
+        flat_leaf: Option<&'w dyn Shape>,
+        level: u32,
+        inside: bool,
+        seed: u64,
+        st: &mut TraceState<'w>,
+    ) -> Rgb {
+        let flip = match self.opts.normal_mode {
+            NormalMode::FaceRay => v.dot(n0) > 0.0,
+            NormalMode::InsideOnly => v.dot(n0) > 0.0 && inside,
+        };
+        let n = if flip { -n0 } else { n0 };
+        let mut color = m.ambient;
+        if !m.diffuse {
+            return color;
+        }
+        let at = ShadePoint {
+            p: s.p,
+            p_err: s.p_err,
+            ng: s.ng,
+            n,
+            flat_leaf,
+            moved_from: None,
+            no_shadow: self.world.materials[s.material.0 as usize]
+                .surface
+                .no_shadow,
+            level,
+            seed,
+        };
+        let _ = hit;
+        let eps = Rgb::splat(EPSILON);
+        for (li, light) in self.world.lights.iter().enumerate() {
+            let to = light.position - s.p;
+            let dist = to.length();
+            let l = to / dist;
+            let c = n.dot(l);
+            if c <= EPSILON {
+                continue;
+            }
+            let diffuse = c * light.intensity(l);
+            if diffuse < EPSILON {
+                continue;
+            }
+            let b = self.brightness(&at, li, l, dist, st);
+            let dfac = m.factor * diffuse;
+            let term = Rgb::select(dfac.cmpgt(eps), dfac * m.kd, Rgb::ZERO);
+            color += Rgb::select(b.cmpgt(eps), term * b, Rgb::ZERO);
+        }
+        color
     }
 
     /// [`Integrator::trace`] for a ray that must not meet the leaf `skip`.
@@ -181,6 +284,13 @@ impl<'w> Integrator<'w> {
         let v = ray.dir / len;
         // The mirror direction and the orientation come from the raw normal.
         let n0 = s.ns;
+        if let Some(m) = self.matte[mid] {
+            if !matches!(hit.local, crate::shape::LocalHit::Barycentric { .. })
+                && opts.ambient_levels <= level
+            {
+                return self.shade_matte(&m, &s, hit, n0, v, flat_leaf, level, inside, seed, st);
+            }
+        }
         let mut k = -2.0 * v.dot(n0);
         // (The mirror direction costs a square root: only surfaces with a mirror or a refraction
         // need it, for highlights, reflections and total internal reflection.)
@@ -212,10 +322,8 @@ impl<'w> Integrator<'w> {
                         .get(m.0 as usize)
                         .map_or(mat.surface, |x| x.surface)
                 };
-                blended = Surface::blend(
-                    [&get(ms[0]), &get(ms[1]), &get(ms[2])],
-                    [1.0 - u - v, u, v],
-                );
+                blended =
+                    Surface::blend([&get(ms[0]), &get(ms[1]), &get(ms[2])], [1.0 - u - v, u, v]);
                 surface = &blended;
             }
         }
