@@ -43,7 +43,7 @@ impl RenderOptions {
             aa: AaOptions::default(),
             trace: TraceOptions::default(),
             threads: 0,
-            band: 32,
+            band: 64,
             encoding: Encoding::Direct,
         }
     }

@@ -6,7 +6,7 @@
 //! A sample's value depends only on its image position (its seed and jitter are hashes of the
 //! position), so every thread computes the same picture.
 
-use crate::camera::Camera;
+use crate::camera::{screen_x, screen_y, Camera};
 use crate::integrator::{Integrator, TraceState};
 use crate::material::Rgb;
 use crate::random::{hash64, unit_f64};
@@ -124,9 +124,22 @@ impl<'w> TileSampler<'_, 'w> {
         let mut out = Vec::with_capacity(tw * th);
         let gw = tw + 1;
         let mut corners = Vec::with_capacity(gw * (th + 1));
-        for y in y0..=y1 {
-            for x in x0..=x1 {
-                corners.push(self.sample(x as f64, y as f64, 1.0, st));
+        if self.random {
+            for y in y0..=y1 {
+                for x in x0..=x1 {
+                    corners.push(self.sample(x as f64, y as f64, 1.0, st));
+                }
+            }
+        } else {
+            // Screen coordinates once per column and row: two divisions fewer per ray (the
+            // same expressions as `Camera::ray`, so the same rays).
+            let sxs: Vec<f64> = (x0..=x1).map(|x| screen_x(x as f64, self.width)).collect();
+            for y in y0..=y1 {
+                let sy = screen_y(y as f64, self.height);
+                for &sx in &sxs {
+                    let ray = self.cam.ray_through(sx, sy);
+                    corners.push(self.integrator.trace_primary(&ray, 0, st));
+                }
             }
         }
         let level = if self.aa.threshold.abs() > 0.9 {
