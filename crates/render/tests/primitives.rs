@@ -74,3 +74,32 @@ fn csg_difference_removes_the_second_operand() {
     let solid = "66 0 0 1 1\n2 1 1 0 0 0 1 1 0.2\n66 1\n1 1 1 3 0 0 0.5\n66 2";
     assert!(centre_hit(solid));
 }
+
+/// A vertical polygon at 45° (its normal's x and y components equal), which RTrace 8.4.2
+/// projects onto a plane where it has no area and never hits (`polygon.c`): hit through its
+/// centre from either side, and in a grid of rays over its face.
+#[test]
+fn a_polygon_whose_normal_has_equal_components_is_hit() {
+    let wall = "5 1 1 0 0 0 1 1 1 -\n4 1 2 3 4\n\n1 -1 -1\n1 -1 1\n-1 1 1\n-1 1 -1\n";
+    let mut hits = 0;
+    for (eye, up) in [("-10 -10 0", "0 0 1"), ("10 10 0", "0 0 1")] {
+        let text = format!(
+            "View\n{eye}\n0 0 0\n{up}\n20 20\nColors\n0 0 0\n0.3 0.3 0.3\nLights\n1 5 5 10 1 1 1\n\n\
+             Surfaces\n1 0.9 0.5 0.2 0.9 0.9 0.9 0 0 0 1 0 0 0 0\n\nObjects\n{wall}\n\nEnd\n"
+        );
+        let (sc, _) = prismtext_scene::parse_scene(&text, None).expect("scene parses");
+        let mut fonts = FontLibrary::new(SearchPaths::for_scene(None));
+        let (world, _) = build_world(&sc, &mut fonts, &BuildOptions::default()).expect("builds");
+        // The wall spans ±1.41 horizontally and ±1 vertically at distance 14.1, where a pixel
+        // of a 100x100 picture with 20° half angles is 0.103 wide: ±13.7 by ±9.7 pixels.
+        for y in 42..58 {
+            for x in 38..62 {
+                let ray = world.camera.ray(x as f64 + 0.5, y as f64 + 0.5, 100, 100);
+                let hit = world.root.intersect(&ray, 0.0, f64::INFINITY);
+                assert!(hit.is_some(), "eye {eye}: pixel ({x}, {y}) misses the wall");
+                hits += 1;
+            }
+        }
+    }
+    assert_eq!(hits, 2 * 24 * 16);
+}
