@@ -284,7 +284,9 @@ mod tests {
             height: 16,
             aa: AaOptions::default(),
             focus: 0.5,
+            random: integrator.uses_seeds(),
         };
+        assert!(integrator.uses_seeds(), "distributed ambient takes random numbers");
         let mut st = TraceState::new(&world);
         let px = sampler.tile(0, 0, 16, 16, &mut st);
         let vals: Vec<f64> = px.iter().map(|c| c.x).collect();

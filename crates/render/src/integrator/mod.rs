@@ -146,7 +146,7 @@ impl<'w> Integrator<'w> {
     }
 
     /// Whether the picture depends on the samples' seeds (some light is sampled at random
-    /// points); when not, a sampler may pass any seed.
+    /// points, or ambient light by random rays); when not, a sampler may pass any seed.
     #[inline]
     pub fn uses_seeds(&self) -> bool {
         self.uses_seeds
