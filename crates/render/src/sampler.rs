@@ -286,7 +286,10 @@ mod tests {
             focus: 0.5,
             random: integrator.uses_seeds(),
         };
-        assert!(integrator.uses_seeds(), "distributed ambient takes random numbers");
+        assert!(
+            integrator.uses_seeds(),
+            "distributed ambient takes random numbers"
+        );
         let mut st = TraceState::new(&world);
         let px = sampler.tile(0, 0, 16, 16, &mut st);
         let vals: Vec<f64> = px.iter().map(|c| c.x).collect();
