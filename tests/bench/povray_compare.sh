@@ -1,6 +1,7 @@
 #!/bin/sh
 # Speed of prismtext against POV-Ray 3.7 on the benchmark scene (2,165 glyphs of DejaVu Sans,
-# one point light with shadows, no anti-aliasing), at the same resolution, in the same run:
+# one point light with shadows, no anti-aliasing, the font's own advances as POV-Ray sets them), at the same
+# resolution, in the same run:
 #   - prismtext on 1 thread and on all threads,
 #   - POV-Ray with its `text` object (the same TrueType font), one thread (+WT1).
 # Reports wall time, CPU time and peak memory (max RSS) of each, and rays/s of prismtext.
@@ -23,7 +24,7 @@ command -v povray >/dev/null || { echo "povray not found (apt-get install povray
 
 echo "benchmark: scenes/benchmark.sff vs tests/bench/benchmark.pov at ${W}x${H}, no AA, shadows on"
 echo "machine: $(nproc) cores, load $(cut -d' ' -f1-3 /proc/loadavg)"
-"$BIN" render scenes/benchmark.sff -o "$OUT/prismtext.png" --width "$W" --height "$H" --aa 0 \
+"$BIN" render scenes/benchmark.sff -o "$OUT/prismtext.png" --width "$W" --height "$H" --aa 0 --font-metrics \
     --threads 1 --quiet --stats 2>&1 | grep '^scene' || true
 
 run() { # label, command...
@@ -38,10 +39,10 @@ run() { # label, command...
 }
 
 run prismtext-1-thread "$BIN" render scenes/benchmark.sff -o "$OUT/prismtext.png" \
-    --width "$W" --height "$H" --aa 0 --threads 1
+    --width "$W" --height "$H" --aa 0 --threads 1 --font-metrics
 grep -o 'in .*thread' "$OUT/out.txt" | sed 's/^/    prismtext (1 thread):  /'
 run prismtext-all-threads "$BIN" render scenes/benchmark.sff -o "$OUT/prismtext-mt.png" \
-    --width "$W" --height "$H" --aa 0
+    --width "$W" --height "$H" --aa 0 --font-metrics
 grep -o 'in .*threads\?' "$OUT/out.txt" | sed 's/^/    prismtext (all):       /'
 cp tests/bench/benchmark.pov "$OUT/benchmark.pov"
 run povray-1-thread povray +I"$OUT/benchmark.pov" +O"$OUT/povray.png" +W"$W" +H"$H" -A +WT1 \
@@ -55,9 +56,9 @@ cmp -s "$OUT/prismtext.png" "$OUT/prismtext-mt.png" && echo "1-thread and all-th
 awk '/^AT /{ if (!done) { print "AT 0 0 0 \"a\""; done = 1 }; next } { print }' scenes/benchmark.sff \
     >"$OUT/one_glyph.sff"
 run prismtext-one-glyph "$BIN" render "$OUT/one_glyph.sff" -o "$OUT/one.png" --width "$W" --height "$H" \
-    --aa 0 --threads 1
+    --aa 0 --threads 1 --font-metrics
 full=$(awk '{print $4}' "$OUT/time.txt")
 /usr/bin/time -f "%M" -o "$OUT/rss_full.txt" "$BIN" render scenes/benchmark.sff -o "$OUT/prismtext.png" \
-    --width "$W" --height "$H" --aa 0 --threads 1 --quiet
+    --width "$W" --height "$H" --aa 0 --threads 1 --quiet --font-metrics
 echo "peak RSS per glyph instance (benchmark minus one-glyph scene, / 2164): $(awk -v a="$(cat "$OUT/rss_full.txt")" -v b="$full" 'BEGIN{printf "%.0f", (a - b) * 1024 / 2164}') bytes"
 echo "images in $OUT"

@@ -118,11 +118,10 @@ pub fn render(
                 let y0 = band_index as u32 * bh;
                 let y1 = (y0 + bh).min(opts.height);
                 let mut st = TraceState::new(world);
-                let px = sampler.tile(0, y0, opts.width, y1, &mut st);
-                for (row, line) in px.chunks_exact(w).enumerate() {
+                sampler.rows(0, y0, opts.width, y1, &mut st, |row, line| {
                     let at = 3 * row * w;
                     opts.encoding.encode_row(line, &mut band[at..at + 3 * w]);
-                }
+                });
                 progress(done.fetch_add(1, Ordering::Relaxed) + 1, total);
                 st.stats
             })

@@ -118,57 +118,87 @@ impl<'w> TileSampler<'_, 'w> {
         self.integrator.trace_primary(&ray, h, st)
     }
 
-    /// Renders the pixels `[x0, x1) × [y0, y1)`, row-major.
+    /// Renders the pixels `[x0, x1) × [y0, y1)`, row-major (tests; the renderer takes
+    /// [`TileSampler::rows`]).
+    #[cfg(test)]
     pub fn tile(&self, x0: u32, y0: u32, x1: u32, y1: u32, st: &mut TraceState<'w>) -> Vec<Rgb> {
-        let (tw, th) = ((x1 - x0) as usize, (y1 - y0) as usize);
-        let mut out = Vec::with_capacity(tw * th);
-        let gw = tw + 1;
-        let mut corners = Vec::with_capacity(gw * (th + 1));
+        let mut out = Vec::with_capacity(((x1 - x0) * (y1 - y0)) as usize);
+        self.rows(x0, y0, x1, y1, st, |_, row| out.extend_from_slice(row));
+        out
+    }
+
+    /// The corner samples of grid row `y`, columns `x0..=x1`, into `row`.
+    fn corner_row(
+        &self,
+        x0: u32,
+        x1: u32,
+        y: u32,
+        sxs: &[f64],
+        row: &mut Vec<Rgb>,
+        st: &mut TraceState<'w>,
+    ) {
+        row.clear();
         if self.random {
-            for y in y0..=y1 {
-                for x in x0..=x1 {
-                    corners.push(self.sample(x as f64, y as f64, 1.0, st));
-                }
+            for x in x0..=x1 {
+                row.push(self.sample(x as f64, y as f64, 1.0, st));
             }
         } else {
-            // Screen coordinates once per column and row: two divisions fewer per ray (the
-            // same expressions as `Camera::ray`, so the same rays).
-            let sxs: Vec<f64> = (x0..=x1).map(|x| screen_x(x as f64, self.width)).collect();
-            for y in y0..=y1 {
-                let sy = screen_y(y as f64, self.height);
-                for &sx in &sxs {
-                    let ray = self.cam.ray_through(sx, sy);
-                    corners.push(self.integrator.trace_primary(&ray, 0, st));
-                }
+            let sy = screen_y(y as f64, self.height);
+            for &sx in sxs {
+                let ray = self.cam.ray_through(sx, sy);
+                row.push(self.integrator.trace_primary(&ray, 0, st));
             }
         }
+    }
+
+    /// Renders the pixels `[x0, x1) × [y0, y1)` row by row, giving each finished row to
+    /// `emit(row index from y0, pixels)`. Only two rows of corner samples are held at a time.
+    pub fn rows(
+        &self,
+        x0: u32,
+        y0: u32,
+        x1: u32,
+        y1: u32,
+        st: &mut TraceState<'w>,
+        mut emit: impl FnMut(usize, &[Rgb]),
+    ) {
+        let tw = (x1 - x0) as usize;
+        // Screen coordinates once per column: two divisions fewer per ray (the same
+        // expressions as `Camera::ray`, so the same rays).
+        let sxs: Vec<f64> = if self.random {
+            Vec::new()
+        } else {
+            (x0..=x1).map(|x| screen_x(x as f64, self.width)).collect()
+        };
         let level = if self.aa.threshold.abs() > 0.9 {
             0
         } else {
             self.aa.level.min(MAX_LEVEL)
         };
-        for j in 0..th {
+        let mut above = Vec::with_capacity(tw + 1);
+        let mut below = Vec::with_capacity(tw + 1);
+        let mut out = Vec::with_capacity(tw);
+        self.corner_row(x0, x1, y0, &sxs, &mut above, st);
+        for (j, y) in (y0..y1).enumerate() {
+            self.corner_row(x0, x1, y + 1, &sxs, &mut below, st);
+            out.clear();
             for i in 0..tw {
-                let c = [
-                    corners[j * gw + i],
-                    corners[j * gw + i + 1],
-                    corners[(j + 1) * gw + i],
-                    corners[(j + 1) * gw + i + 1],
-                ];
-                let (x, y) = ((x0 as usize + i) as f64, (y0 as usize + j) as f64);
+                let c = [above[i], above[i + 1], below[i], below[i + 1]];
+                let (x, yf) = ((x0 as usize + i) as f64, y as f64);
                 let mean = (c[0] + c[1] + c[2] + c[3]) * 0.25;
                 out.push(match (level, self.aa.mode) {
                     (0, _) => mean,
-                    (l, AaMode::Adaptive) => self.square(x, y, 1.0, c, l, st),
+                    (l, AaMode::Adaptive) => self.square(x, yf, 1.0, c, l, st),
                     (l, AaMode::Semi) if corners_differ(&c, self.aa.threshold) => {
-                        self.interior(x, y, c, l, st)
+                        self.interior(x, yf, c, l, st)
                     }
                     (_, AaMode::Semi) => mean,
-                    (l, AaMode::Full) => self.interior(x, y, c, l, st),
+                    (l, AaMode::Full) => self.interior(x, yf, c, l, st),
                 });
             }
+            emit(j, &out);
+            std::mem::swap(&mut above, &mut below);
         }
-        out
     }
 
     /// Mean colour of the square at (x, y) (its top-left corner) of side `size` with corner
