@@ -171,7 +171,25 @@ impl<'w> Integrator<'w> {
         seed: u64,
         st: &mut TraceState<'w>,
     ) -> Rgb {
-        let Some(hit) = self.accel.intersect(ray) else {
+        let hit = self.accel.intersect(ray);
+        self.colour_of(ray, hit, level, weight, inside, seed, st)
+    }
+
+    /// The colour along `ray` whose nearest hit is `hit`: the background on a miss, else the
+    /// hit's shade times the fall-off of the segment's length.
+    #[allow(clippy::too_many_arguments)]
+    #[inline]
+    fn colour_of(
+        &self,
+        ray: &Ray,
+        hit: Option<crate::shape::Hit<'w>>,
+        level: u32,
+        weight: Rgb,
+        inside: bool,
+        seed: u64,
+        st: &mut TraceState<'w>,
+    ) -> Rgb {
+        let Some(hit) = hit else {
             return self.world.background;
         };
         let len = ray.dir.length();
@@ -238,26 +256,6 @@ impl<'w> Integrator<'w> {
             color += Rgb::select(b.cmpgt(eps), term * b, Rgb::ZERO);
         }
         color
-    }
-
-    /// [`Integrator::trace`] for a ray that must not meet the leaf `skip`.
-    #[allow(clippy::too_many_arguments)]
-    fn trace_skipping(
-        &self,
-        ray: &Ray,
-        skip: &dyn Shape,
-        level: u32,
-        weight: Rgb,
-        inside: bool,
-        seed: u64,
-        st: &mut TraceState<'w>,
-    ) -> Rgb {
-        let Some(hit) = self.accel.intersect_skipping(ray, skip) else {
-            return self.world.background;
-        };
-        let len = ray.dir.length();
-        let c = self.shade(ray, &hit, len, level, weight, inside, seed, st);
-        c * self.falloff.factor(hit.t * len)
     }
 
     #[allow(clippy::too_many_arguments)]
@@ -408,7 +406,8 @@ impl<'w> Integrator<'w> {
                 let ray_r = robust::spawn(p, s.p_err, s.ng, r);
                 let c = match at.moved_from {
                     Some(skip) if !inside => {
-                        self.trace_skipping(&ray_r, skip, level + 1, w, inside, child(seed, 2), st)
+                        let hit = self.accel.intersect_skipping(&ray_r, skip);
+                        self.colour_of(&ray_r, hit, level + 1, w, inside, child(seed, 2), st)
                     }
                     _ => self.trace(&ray_r, level + 1, w, inside, child(seed, 2), st),
                 };
