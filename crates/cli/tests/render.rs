@@ -341,3 +341,43 @@ fn an_outline_out_of_range_fails_naming_the_font_and_glyph() {
         .assert_stderr_has(&["tiny.ppf: glyph 'A'", "out of range"]);
     assert!(!out.exists());
 }
+
+/// Every picture-changing RTrace option has a flag, and its help names the RTrace letter;
+/// supersampling beyond RTrace's 3 levels is refused as a usage error.
+#[test]
+fn render_flags_name_their_rtrace_options() {
+    let d = Dir::new("rtrace-flags");
+    let help = d.command().args(["render", "--help"]).assert_ok();
+    let letters = [
+        "[RTrace w]",
+        "[RTrace h]",
+        "[RTrace b]",
+        "[RTrace v]",
+        "[RTrace E]",
+        "[RTrace p]",
+        "[RTrace a]",
+        "[RTrace A]",
+        "[RTrace j1]",
+        "[RTrace m]",
+        "[RTrace s]",
+        "[RTrace S]",
+        "[RTrace l]",
+        "[RTrace n]",
+        "[RTrace z1]",
+        "[RTrace t0]",
+        "[RTrace d]",
+        "[RTrace D]",
+        "[RTrace P]",
+        "[RTrace F]",
+    ];
+    help.assert_stdout_has(&letters);
+    assert_checked(letters.len(), 20, "RTrace options in the help");
+    // (Refused before the scene is read: a missing scene would exit 1.)
+    d.command()
+        .arg("render")
+        .arg(d.join("s.sff"))
+        .args(["-o", s(&d.join("x.png")), "--aa", "4"])
+        .assert_exit(2)
+        .assert_stderr_has(&["--aa", "4"]);
+    assert!(!d.join("x.png").exists());
+}
