@@ -78,9 +78,10 @@ pub struct CommonArgs {
     /// [RTrace F] [default: the eye–look distance].
     #[arg(long, value_name = "F")]
     pub focal_distance: Option<f64>,
-    /// Worker threads (0 = one per core). The image is identical for any count.
-    #[arg(long, default_value_t = 0, value_name = "N")]
-    pub threads: usize,
+    /// Worker threads, 0..=1024 (0 = one per core). The image is identical for any count.
+    #[arg(long, default_value_t = 0, value_name = "N",
+          value_parser = clap::value_parser!(u16).range(0..=1024))]
+    pub threads: u16,
     /// Do not trace shadow rays.
     #[arg(long)]
     pub no_shadows: bool,
@@ -162,7 +163,7 @@ impl CommonArgs {
             jitter: self.jitter,
             aperture: ap,
         };
-        opts.threads = self.threads;
+        opts.threads = usize::from(self.threads);
         let t = &mut opts.trace;
         t.shading_levels = self.shading_levels;
         t.shading_threshold = st;

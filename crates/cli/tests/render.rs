@@ -381,3 +381,51 @@ fn render_flags_name_their_rtrace_options() {
         .assert_stderr_has(&["--aa", "4"]);
     assert!(!d.join("x.png").exists());
 }
+
+/// Size-like numbers beyond their documented limits are refused as usage errors before any
+/// work (the scene named does not even exist: reading it would fail with exit 1), and inputs
+/// that are not regular files (`/dev/zero`) are refused instead of read without end.
+#[test]
+fn limits_are_checked_before_any_work() {
+    let d = Dir::new("limits");
+    let missing = d.join("missing.sff");
+    let out = d.join("x.png");
+    let cases: [(&[&str], &str); 4] = [
+        (
+            &["--width", "65536", "--height", "65536"],
+            "bad image size 65536x65536",
+        ),
+        (
+            &["--width", "40000", "--height", "40000"],
+            "at most 268435456 pixels",
+        ),
+        (&["--threads", "100000"], "--threads"),
+        (&["--aa", "5000"], "--aa"),
+    ];
+    for (flags, message) in cases {
+        d.command()
+            .arg("render")
+            .arg(&missing)
+            .args(["-o", s(&out)])
+            .args(flags)
+            .assert_exit(2)
+            .assert_stderr_has(&[message]);
+    }
+    d.command()
+        .args(["sheet", "fonts/none.ppf", "-o", s(&out), "--cell", "20000"])
+        .assert_exit(2)
+        .assert_stderr_has(&["--cell"]);
+    assert!(!out.exists());
+    if std::path::Path::new("/dev/zero").exists() {
+        for args in [
+            vec!["info", "/dev/zero"],
+            vec!["convert", "/dev/zero", "-o", s(&d.join("z.ppf"))],
+        ] {
+            let r = d.command().args(&args).run();
+            assert_ne!(r.code, Some(0), "{args:?}\n{r}");
+            r.assert_stderr_has(&["/dev/zero", "not a regular file"]);
+        }
+        assert!(!d.join("z.ppf").exists());
+    }
+    assert_checked(cases.len() + 1, 5, "limits");
+}

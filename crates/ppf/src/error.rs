@@ -157,6 +157,23 @@ pub enum Error {
         #[source]
         source: std::io::Error,
     },
+    /// An input is not a regular file (a device, a FIFO, a directory): reading it could hang
+    /// or never end.
+    #[error("{}: not a regular file", path.display())]
+    NotAFile {
+        /// The path.
+        path: PathBuf,
+    },
+    /// An input is larger than [`crate::MAX_INPUT_BYTES`].
+    #[error("{}: {size} bytes, more than the {limit} bytes an input may have", path.display())]
+    TooLarge {
+        /// The file.
+        path: PathBuf,
+        /// Its size (at least), bytes.
+        size: u64,
+        /// The limit, bytes.
+        limit: u64,
+    },
     /// A file is not UTF-8 text.
     #[error("{}: not UTF-8 text (invalid byte at offset {offset})", path.display())]
     NotUtf8 {

@@ -77,12 +77,47 @@ pub use parse::{index_ppf, parse_outline, parse_ppe, parse_ppf, FontIndex, Outli
 pub use validate::TINY_OUTLINE_EM;
 pub use write::{write_ppe, write_ppf};
 
-/// Reads a file as UTF-8 text, with typed errors naming the file.
-pub fn read_text(path: &Path) -> Result<String, Error> {
-    let bytes = std::fs::read(path).map_err(|source| Error::Io {
+/// The largest input file read (fonts, encodings, AFM files): 256 MiB. The largest fonts in
+/// use (CJK collections) are a fraction of it.
+pub const MAX_INPUT_BYTES: u64 = 256 << 20;
+
+/// Reads an input file whole: only a regular file of at most [`MAX_INPUT_BYTES`] (a device such
+/// as `/dev/zero`, a FIFO or a growing file is refused, never read without end).
+pub fn read_input(path: &Path) -> Result<Vec<u8>, Error> {
+    use std::io::Read;
+    let io = |source| Error::Io {
         path: path.to_path_buf(),
         source,
-    })?;
+    };
+    let meta = std::fs::metadata(path).map_err(io)?;
+    if !meta.is_file() {
+        return Err(Error::NotAFile {
+            path: path.to_path_buf(),
+        });
+    }
+    let too_large = |size| Error::TooLarge {
+        path: path.to_path_buf(),
+        size,
+        limit: MAX_INPUT_BYTES,
+    };
+    if meta.len() > MAX_INPUT_BYTES {
+        return Err(too_large(meta.len()));
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_INPUT_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_INPUT_BYTES {
+        return Err(too_large(bytes.len() as u64));
+    }
+    Ok(bytes)
+}
+
+/// Reads a file as UTF-8 text ([`read_input`]), with typed errors naming the file.
+pub fn read_text(path: &Path) -> Result<String, Error> {
+    let bytes = read_input(path)?;
     String::from_utf8(bytes).map_err(|e| Error::NotUtf8 {
         path: path.to_path_buf(),
         offset: e.utf8_error().valid_up_to(),

@@ -17,8 +17,13 @@ use crate::text::TextError;
 #[derive(Debug, thiserror::Error)]
 #[non_exhaustive]
 pub enum RenderError {
-    /// The image size is zero or absurdly large.
-    #[error("bad image size {width}x{height}")]
+    /// The image size is zero or beyond the limits ([`crate::MAX_IMAGE_SIDE`] pixels a side,
+    /// [`crate::MAX_IMAGE_PIXELS`] in all).
+    #[error(
+        "bad image size {width}x{height}: each side must be 1..={} pixels and the picture at most {} pixels",
+        crate::MAX_IMAGE_SIDE,
+        crate::MAX_IMAGE_PIXELS
+    )]
     ImageSize {
         /// Requested width.
         width: u32,

@@ -37,5 +37,8 @@ mod world;
 pub use camera::Camera;
 pub use error::{BuildWarning, BuildWarningKind, ObjectError, RenderError};
 pub use picture::Picture;
-pub use render::{process_cpu_time, render, RenderOptions, RenderStats};
+pub use render::{
+    check_image_size, process_cpu_time, render, RenderOptions, RenderStats, MAX_IMAGE_PIXELS,
+    MAX_IMAGE_SIDE,
+};
 pub use world::{StereoEye, World};

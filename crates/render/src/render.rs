@@ -69,18 +69,32 @@ impl RenderStats {
     }
 }
 
+/// The longest side of a picture, pixels.
+pub const MAX_IMAGE_SIDE: u32 = 65_535;
+
+/// The most pixels of a picture: 2²⁸ (268 million; 805 MB of 8-bit RGB).
+pub const MAX_IMAGE_PIXELS: u64 = 1 << 28;
+
+/// Checks a picture size against [`MAX_IMAGE_SIDE`] and [`MAX_IMAGE_PIXELS`] (callers check it
+/// before building a scene; [`render`] checks it again).
+pub fn check_image_size(width: u32, height: u32) -> Result<(), RenderError> {
+    let ok = (1..=MAX_IMAGE_SIDE).contains(&width)
+        && (1..=MAX_IMAGE_SIDE).contains(&height)
+        && u64::from(width) * u64::from(height) <= MAX_IMAGE_PIXELS;
+    if ok {
+        Ok(())
+    } else {
+        Err(RenderError::ImageSize { width, height })
+    }
+}
+
 /// Renders a world. `progress(done, total)` is called after each band (from worker threads).
 pub fn render(
     world: &World,
     opts: &RenderOptions,
     progress: &(dyn Fn(usize, usize) + Sync),
 ) -> Result<(Picture, RenderStats), RenderError> {
-    if opts.width == 0 || opts.height == 0 || opts.width > 65_536 || opts.height > 65_536 {
-        return Err(RenderError::ImageSize {
-            width: opts.width,
-            height: opts.height,
-        });
-    }
+    check_image_size(opts.width, opts.height)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.threads)
         .build()

@@ -3,7 +3,6 @@
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
-use anyhow::Context as _;
 use prismtext_convert::{
     convert_with_progress, parse_unicode_ranges, ConvertOptions, Error, Progress, Rename,
     VariationSetting,
@@ -89,7 +88,7 @@ fn options(args: &Args, bytes: &[u8]) -> anyhow::Result<ConvertOptions> {
         None => None,
     };
     if let Some(p) = afm {
-        o.afm = Some(std::fs::read(&p).with_context(|| format!("reading {}", p.display()))?);
+        o.afm = Some(prismtext_ppf::read_input(&p)?);
         if !args.quiet {
             eprintln!("kerning and metrics from {}", p.display());
         }
@@ -99,8 +98,7 @@ fn options(args: &Args, bytes: &[u8]) -> anyhow::Result<ConvertOptions> {
 
 /// Runs the conversion; exit 1 when the input is not a readable font.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
-    let bytes =
-        std::fs::read(&args.font).with_context(|| format!("reading {}", args.font.display()))?;
+    let bytes = prismtext_ppf::read_input(&args.font)?;
     let opts = options(args, &bytes)?;
     let bar = indicatif::ProgressBar::new(0);
     bar.set_style(

@@ -3,7 +3,6 @@
 use std::path::PathBuf;
 use std::process::ExitCode;
 
-use anyhow::Context as _;
 use prismtext_convert::encoding::{generate, EncodingFont, EncodingKind};
 use prismtext_convert::ConvertOptions;
 
@@ -38,7 +37,7 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
         }
     };
     let bytes = match &args.font {
-        Some(p) => Some(std::fs::read(p).with_context(|| format!("reading {}", p.display()))?),
+        Some(p) => Some(prismtext_ppf::read_input(p)?),
         None => None,
     };
     let mut opts = ConvertOptions::default();

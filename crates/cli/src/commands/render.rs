@@ -73,6 +73,12 @@ pub enum StereoArg {
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    // The picture size first: a size beyond the limits is refused before any work.
+    let size = image_size(args.width, args.height);
+    if let Err(e) = prismtext_render::check_image_size(size.0, size.1) {
+        eprintln!("error: {e}");
+        return Ok(ExitCode::from(2));
+    }
     let (scene, warnings) = match prismtext_scene::read_scene(&args.scene) {
         Ok(s) => s,
         Err(e) => {
@@ -142,7 +148,6 @@ pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
     } else {
         Encoding::Direct
     };
-    let size = image_size(args.width, args.height);
     trace_and_save(
         &world,
         &args.common,

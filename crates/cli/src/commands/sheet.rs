@@ -20,8 +20,8 @@ pub struct Args {
     /// Output image (.png or .ppm).
     #[arg(short, long, value_name = "SHEET.png")]
     pub output: PathBuf,
-    /// Cell size, pixels [default: 96, smaller for fonts with many glyphs].
-    #[arg(long, value_name = "PX")]
+    /// Cell size, pixels, 8..=2048 [default: 96, smaller for fonts with many glyphs].
+    #[arg(long, value_name = "PX", value_parser = clap::value_parser!(u32).range(8..=2048))]
     pub cell: Option<u32>,
     /// Columns [default: about a square grid].
     #[arg(long, default_value_t = 0)]
