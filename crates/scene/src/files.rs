@@ -5,6 +5,9 @@ use std::path::{Path, PathBuf};
 use crate::error::Error;
 use crate::model::Location;
 
+/// The largest scene file, or file a scene names, that is read: 256 MiB.
+pub(crate) const MAX_FILE_BYTES: u64 = 256 << 20;
+
 /// Reads a text file. Valid UTF-8 is taken as is; anything else is decoded as Latin-1 (each byte
 /// one character, which is what the 1990s files and the original's byte codes mean) and the
 /// second value says so, for a warning.
@@ -17,7 +20,21 @@ pub(crate) fn read_text(path: &Path) -> std::io::Result<(String, bool)> {
             "not a regular file",
         ));
     }
-    let bytes = std::fs::read(path)?;
+    if meta.len() > MAX_FILE_BYTES {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::InvalidInput,
+            format!(
+                "{} bytes, more than the {MAX_FILE_BYTES} a scene file may have",
+                meta.len()
+            ),
+        ));
+    }
+    let mut bytes = Vec::with_capacity(meta.len() as usize);
+    // (Bounded even if the file grows while it is read.)
+    std::io::Read::read_to_end(
+        &mut std::io::Read::take(std::fs::File::open(path)?, MAX_FILE_BYTES),
+        &mut bytes,
+    )?;
     match String::from_utf8(bytes) {
         Ok(s) => Ok((s, false)),
         Err(e) => Ok((e.into_bytes().iter().map(|&b| b as char).collect(), true)),
