@@ -74,7 +74,7 @@ pub use model::{
     Contour, Element, Encoding, EncodingEntry, FillRule, Font, FontInfo, Glyph, KernPair, Segment,
 };
 pub use parse::{index_ppf, parse_outline, parse_ppe, parse_ppf, FontIndex, OutlineRef};
-pub use validate::TINY_OUTLINE_EM;
+pub use validate::{HUGE_OUTLINE_EM, TINY_OUTLINE_EM};
 pub use write::{write_ppe, write_ppf};
 
 /// The largest input file read (fonts, encodings, AFM files): 256 MiB. The largest fonts in

@@ -81,6 +81,19 @@ fn duplicates_far_coordinates_and_kerning() {
     assert_eq!(codes("/a\n1\n3\nl 0 0\nl 100 0\nl 0 1\n"), ["W0107"]);
     assert_eq!(codes("/a\n1\n3\nl 0 0\nl 1e-40 0\nl 0 1e-40\n"), ["W0109"]);
     assert!(codes("/a\n1\n3\nl 0 0\nl 1e-20 0\nl 0 1e-20\n").is_empty());
+    // Beyond the renderer's range: warned (with W0107), never a panic in the geometric checks,
+    // whose squares overflow there (a cubic with control points near 1e154..1e308).
+    for big in ["1e31", "1e154", "1e200", "1e308", "-1.7e308"] {
+        let src = format!("/a\n1\n2\nl 0 0\nc {big} 1 0 {big} 1 1\n");
+        let c = codes(&src);
+        assert!(c.contains(&"W0107") && c.contains(&"W0110"), "{big}: {c:?}");
+    }
+    // At the limit itself: far outside the em box, but within the renderer's range.
+    let at_limit = codes("/a\n1\n3\nl 0 0\nl 1e30 0\nl 0 1e30\n");
+    assert!(
+        at_limit.contains(&"W0107") && !at_limit.contains(&"W0110"),
+        "{at_limit:?}"
+    );
     assert_eq!(codes(&format!("/a\n1\n{SQUARE}kern b -0.1\n")), ["W0108"]);
     assert!(codes(&format!("/a\n1\n{SQUARE}kern a -0.1\n")).is_empty());
 }

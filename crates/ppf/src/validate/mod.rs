@@ -101,6 +101,11 @@ pub const WARNING_CODES: &[(&str, &str, &str)] = &[
         "an outline smaller than 1e-30 em across: the renderer refuses it",
     ),
     (
+        "W0110",
+        "huge-outline",
+        "an outline with a coordinate beyond ±1e30 em: the renderer refuses it",
+    ),
+    (
         "W0201",
         "duplicate-code",
         "an encoding maps a code twice; the first mapping is used",
@@ -193,6 +198,10 @@ const EM_BOX_MAX: f64 = 3.0;
 /// `MIN_FIGURE_SIZE` is this constant; [`check_font`] warns (W0109, tiny-outline) for a smaller
 /// glyph.
 pub const TINY_OUTLINE_EM: f64 = 1e-30;
+/// The largest coordinate magnitude (em) the prism core accepts (its `MAX_FIGURE_COORDINATE` is
+/// this constant); [`check_font`] warns (W0110, huge-outline) beyond it and leaves such a glyph's
+/// geometric checks out (their squares would overflow).
+pub const HUGE_OUTLINE_EM: f64 = 1e30;
 
 /// Checks a parsed font. `map` must come from parsing the same text.
 pub fn check_font(font: &Font, map: &FontSourceMap) -> Vec<Diagnostic> {
@@ -279,6 +288,19 @@ pub fn check_font(font: &Font, map: &FontSourceMap) -> Vec<Diagnostic> {
                     spans.name_len,
                 ));
             }
+        }
+        let magnitude = glyph.bounding_box().map_or(0.0, |b| {
+            b.x0.abs().max(b.x1.abs()).max(b.y0.abs()).max(b.y1.abs())
+        });
+        if magnitude > HUGE_OUTLINE_EM || magnitude.is_nan() {
+            out.push(Diagnostic::warning(
+                "W0110",
+                Some(name),
+                format!("glyph '{name}' has coordinates up to {magnitude:e} em: beyond {HUGE_OUTLINE_EM:e} em the renderer refuses it"),
+                spans.name,
+                spans.name_len,
+            ));
+            continue;
         }
         let polys: Vec<geometry::Polyline> = glyph.contours.iter().map(geometry::flatten).collect();
         for (ci, (contour, cspans)) in glyph.contours.iter().zip(&spans.contours).enumerate() {

@@ -16,7 +16,7 @@ use crate::Error;
 /// [`prismtext_ppf::TINY_OUTLINE_EM`], below which its check warns.
 pub const MIN_FIGURE_SIZE: f64 = prismtext_ppf::TINY_OUTLINE_EM;
 /// Largest absolute outline coordinate (em) accepted by [`PreparedFigure::new`].
-pub const MAX_FIGURE_COORDINATE: f64 = 1e30;
+pub const MAX_FIGURE_COORDINATE: f64 = prismtext_ppf::HUGE_OUTLINE_EM;
 
 /// A glyph outline prepared for ray queries (em units, the glyph's own 2D frame).
 #[derive(Clone, Debug)]
