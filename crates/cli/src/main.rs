@@ -13,6 +13,7 @@ macro_rules! outln {
 
 mod commands;
 mod fonts;
+mod paths;
 mod report;
 mod trace;
 

@@ -429,3 +429,36 @@ fn limits_are_checked_before_any_work() {
     }
     assert_checked(cases.len() + 1, 5, "limits");
 }
+
+/// An output that names one of the command's inputs is refused (exit 2) and the input is left
+/// as it was, whichever spelling of the path is used.
+#[test]
+fn an_output_naming_an_input_is_refused() {
+    let d = dir_with_font("same-path");
+    let font = d.join("test.ppf");
+    let before = std::fs::read(&font).expect("font");
+    d.create("s.sff", scene("test.ppf", "LOT"));
+    let sff = d.join("s.sff");
+    let dotted = d.join(".").join("test.ppf");
+    let cases: [Vec<&str>; 4] = [
+        vec!["encoding", "latin1", "--font", s(&font), "-o", s(&font)],
+        vec!["convert", s(&font), "-o", s(&dotted)],
+        vec!["sheet", s(&font), "-o", s(&font)],
+        vec!["render", s(&sff), "-o", s(&sff)],
+    ];
+    for args in &cases {
+        d.command()
+            .args(args)
+            .assert_exit(2)
+            .assert_stderr_has(&["the output is the input"]);
+    }
+    assert_eq!(
+        std::fs::read(&font).expect("font"),
+        before,
+        "the font is intact"
+    );
+    assert!(std::fs::read_to_string(&sff)
+        .expect("scene")
+        .starts_with("View"));
+    assert_checked(cases.len(), 4, "commands");
+}

@@ -98,6 +98,9 @@ fn options(args: &Args, bytes: &[u8]) -> anyhow::Result<ConvertOptions> {
 
 /// Runs the conversion; exit 1 when the input is not a readable font.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    let mut inputs = vec![args.font.as_path()];
+    inputs.extend(args.afm.as_deref());
+    crate::paths::output_is_not_an_input(&args.output, &inputs)?;
     let bytes = prismtext_ppf::read_input(&args.font)?;
     let opts = options(args, &bytes)?;
     let bar = indicatif::ProgressBar::new(0);

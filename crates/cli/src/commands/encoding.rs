@@ -29,6 +29,8 @@ pub struct Args {
 
 /// Generates the encoding; exit 1 when the font cannot be read or lacks what the kind needs.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    let inputs: Vec<&std::path::Path> = args.font.as_deref().into_iter().collect();
+    crate::paths::output_is_not_an_input(&args.output, &inputs)?;
     let kind: EncodingKind = match args.name.parse() {
         Ok(k) => k,
         Err(e) => {

@@ -73,6 +73,7 @@ pub enum StereoArg {
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    crate::paths::output_is_not_an_input(&args.output, &[args.scene.as_path()])?;
     // The picture size first: a size beyond the limits is refused before any work.
     let size = image_size(args.width, args.height);
     if let Err(e) = prismtext_render::check_image_size(size.0, size.1) {

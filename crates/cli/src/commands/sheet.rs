@@ -47,6 +47,7 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    crate::paths::output_is_not_an_input(&args.output, &[std::path::Path::new(&args.font)])?;
     let font = match load_font(Some(&args.font)) {
         Ok(f) => f,
         Err(e) => {

@@ -49,6 +49,9 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: &Args) -> anyhow::Result<ExitCode> {
+    if let Some(f) = &args.font {
+        crate::paths::output_is_not_an_input(&args.output, &[std::path::Path::new(f)])?;
+    }
     let color = match parse_color(&args.color) {
         Some(c) => c,
         None => {
