@@ -72,6 +72,20 @@ fn corner_kinds(world: &World, width: u32, height: u32, wall_axis: DVec3) -> Vec
 /// Pixel positions.
 type Pixels<T> = Vec<(T, T)>;
 
+/// Whether pixel (x, y) of a `w × h` picture lies inside the picture with all four corner
+/// rays on a glyph wall (`corners`: per grid point, `Some(true)` for a wall hit).
+fn on_wall(corners: &[Option<bool>], w: i32, h: i32, x: i32, y: i32) -> bool {
+    let c = |cx: i32, cy: i32| corners[(cy * (w + 1) + cx) as usize] == Some(true);
+    x >= 0 && y >= 0 && x < w && y < h && c(x, y) && c(x + 1, y) && c(x, y + 1) && c(x + 1, y + 1)
+}
+
+/// The 8 neighbours of (x, y).
+fn ring8(x: i32, y: i32) -> impl Iterator<Item = (i32, i32)> {
+    (-1..=1)
+        .flat_map(move |dy| (-1..=1).map(move |dx| (x + dx, y + dy)))
+        .filter(move |&q| q != (x, y))
+}
+
 /// Speckles on glyph walls: small isolated blobs. A pixel is checked when its 4 corner rays and
 /// those of its 8 neighbours all hit a glyph wall; it deviates when one of its channels differs
 /// by more than 24/255 from the median of its 8 neighbours. A speckle is an 8-connected group
@@ -81,22 +95,7 @@ type Pixels<T> = Vec<(T, T)>;
 /// Returns (the speckles' pixels, the pixels checked).
 fn wall_speckles(pic: &Picture, corners: &[Option<bool>]) -> (Pixels<u32>, Pixels<i32>) {
     let (w, h) = (pic.width() as i32, pic.height() as i32);
-    let wall = |x: i32, y: i32| {
-        let c = |cx: i32, cy: i32| corners[(cy * (w + 1) + cx) as usize] == Some(true);
-        x >= 0
-            && y >= 0
-            && x < w
-            && y < h
-            && c(x, y)
-            && c(x + 1, y)
-            && c(x, y + 1)
-            && c(x + 1, y + 1)
-    };
-    let ring8 = |x: i32, y: i32| {
-        (-1..=1)
-            .flat_map(move |dy| (-1..=1).map(move |dx| (x + dx, y + dy)))
-            .filter(move |&q| q != (x, y))
-    };
+    let wall = |x: i32, y: i32| on_wall(corners, w, h, x, y);
     let px = |x: i32, y: i32| pic.get(x as u32, y as u32);
     let mut deviant = vec![false; (w * h) as usize];
     let mut checked = Vec::new();
@@ -171,22 +170,7 @@ fn wall_speckles(pic: &Picture, corners: &[Option<bool>]) -> (Pixels<u32>, Pixel
 /// runs of corner rays shadowed by their own wall), so most of it is no isolated speckle.
 fn wall_deviants(pic: &Picture, corners: &[Option<bool>]) -> usize {
     let (w, h) = (pic.width() as i32, pic.height() as i32);
-    let wall = |x: i32, y: i32| {
-        let c = |cx: i32, cy: i32| corners[(cy * (w + 1) + cx) as usize] == Some(true);
-        x >= 0
-            && y >= 0
-            && x < w
-            && y < h
-            && c(x, y)
-            && c(x + 1, y)
-            && c(x, y + 1)
-            && c(x + 1, y + 1)
-    };
-    let ring8 = |x: i32, y: i32| {
-        (-1..=1)
-            .flat_map(move |dy| (-1..=1).map(move |dx| (x + dx, y + dy)))
-            .filter(move |&q| q != (x, y))
-    };
+    let wall = |x: i32, y: i32| on_wall(corners, w, h, x, y);
     let px = |x: i32, y: i32| pic.get(x as u32, y as u32);
     let mut n = 0;
     for y in 1..h - 1 {

@@ -205,7 +205,6 @@ impl<'w> Integrator<'w> {
         &self,
         m: &Matte,
         s: &crate::shape::SurfacePoint,
-        hit: &crate::shape::Hit<'w>,
         n0: DVec3,
         v: DVec3,
         flat_leaf: Option<&'w dyn Shape>,
@@ -236,7 +235,6 @@ impl<'w> Integrator<'w> {
             level,
             seed,
         };
-        let _ = hit;
         let eps = Rgb::splat(EPSILON);
         for (li, light) in self.world.lights.iter().enumerate() {
             let to = light.position - s.p;
@@ -286,7 +284,7 @@ impl<'w> Integrator<'w> {
             if !matches!(hit.local, crate::shape::LocalHit::Barycentric { .. })
                 && opts.ambient_levels <= level
             {
-                return self.shade_matte(&m, &s, hit, n0, v, flat_leaf, level, inside, seed, st);
+                return self.shade_matte(&m, &s, n0, v, flat_leaf, level, inside, seed, st);
             }
         }
         let mut k = -2.0 * v.dot(n0);
